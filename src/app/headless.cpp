@@ -1,0 +1,94 @@
+#include "app/headless.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/frame.hpp"
+#include "app/load_trace_or_report.hpp"
+#include "core/log.hpp"
+#include "platform/egl_surfaceless.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/png_io.hpp"
+
+namespace bs::app {
+
+namespace {
+
+bool save_frame(OffscreenTarget& target, glm::ivec2 size, const std::filesystem::path& path) {
+  const auto rgba = target.read_rgba();
+  if (auto r = write_png(path, size.x, size.y, rgba); !r) {
+    log::error("cannot write " + path.string() + ": " + r.error());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_headless(const Options& o) {
+  std::optional<Trace> trace;
+  if (!o.replay.empty()) {
+    auto t = load_trace_or_report(o.replay);
+    if (!t) return 2;
+    trace = std::move(*t);
+  }
+  glm::ivec2 size = o.window ? *o.window : trace ? trace->view : glm::ivec2{1280, 800};
+
+  auto ctx = EglSurfacelessContext::create();
+  if (!ctx) {
+    log::error("headless rendering needs EGL surfaceless (Mesa): " + ctx.error());
+    return 1;
+  }
+  Renderer renderer;
+  if (auto r = renderer.init(); !r) {
+    log::error("renderer: " + r.error());
+    return 1;
+  }
+  OffscreenTarget target;
+  if (auto r = target.create(size.x, size.y); !r) {
+    log::error("offscreen target: " + r.error());
+    return 1;
+  }
+
+  Session session(size);
+  if (!o.record.empty()) session.start_recording(o.record);
+  if (trace) session.start_replay(std::move(*trace));
+
+  if (!o.frames.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.frames, ec);
+    if (ec) {
+      log::error("cannot create the frames folder " + o.frames + ": " + ec.message());
+      return 1;
+    }
+  }
+  // Frames are taken on the simulation clock, never the wall clock, so a replay gives
+  // the same frames on any machine.
+  const std::int64_t steps_per_frame = std::max<std::int64_t>(1, std::int64_t(kSimHz / o.frame_rate + 0.5));
+  int frame_index = 0;
+  int written = 0;
+  target.bind();
+  while (session.replay_active() && !session.replay_finished()) {
+    session.step();
+    if (!o.frames.empty() && session.steps() % steps_per_frame == 0) {
+      draw_session(renderer, session, size);
+      char name[64];
+      std::snprintf(name, sizeof name, "frame_%05d.png", frame_index++);
+      if (!save_frame(target, size, std::filesystem::path(o.frames) / name)) return 1;
+      ++written;
+    }
+  }
+  draw_session(renderer, session, size);
+  if (!o.screenshot.empty()) {
+    if (!save_frame(target, size, o.screenshot)) return 1;
+    log::info("screenshot written to " + o.screenshot);
+  }
+  if (written) log::info(std::to_string(written) + " frames written to " + o.frames);
+  if (auto err = session.finish_recording()) {
+    log::error(*err);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace bs::app

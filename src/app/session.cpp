@@ -1,0 +1,109 @@
+#include "app/session.hpp"
+
+#include "core/log.hpp"
+#include "core/paths.hpp"
+
+namespace bs::app {
+
+Session::Session(glm::ivec2 view_px) : m_view(view_px) {
+  // The data files are optional: a kiosk with a broken layout keeps the built-in one.
+  const auto layout = ui_path("layout.json"), theme = ui_path("theme.json");
+  if (std::filesystem::exists(layout)) {
+    if (auto r = m_ui.load(layout.string(), theme.string()); !r) log::warn(r.error() + " (using the built-in layout)");
+  }
+  resize(view_px);
+}
+
+void Session::resize(glm::ivec2 view_px) {
+  m_view = view_px;
+  m_ui.layout(view_px);
+  PalmFilterSettings ps = m_palm.settings();
+  ps.view_aspect = view_px.y > 0 ? float(view_px.x) / float(view_px.y) : 1.6f;
+  m_palm = PalmFilter(ps);
+}
+
+void Session::start_replay(Trace trace) { m_player.emplace(std::move(trace)); }
+
+double Session::replay_end_time() const { return m_player ? m_player->end_time() : 0.0; }
+
+bool Session::replay_finished() const {
+  return m_player && m_player->finished() && now() >= m_player->end_time() + kReplayTail;
+}
+
+void Session::start_recording(std::string path) {
+  m_record_path = path;
+  m_recorder.emplace(std::filesystem::path(path), m_view, 0);
+}
+
+std::optional<std::string> Session::finish_recording() {
+  if (!m_recorder) return std::nullopt;
+  auto r = m_recorder->flush();
+  m_recorder.reset();
+  if (!r) return "cannot save the recording " + m_record_path + ": " + r.error();
+  log::info("recording written to " + m_record_path);
+  return std::nullopt;
+}
+
+void Session::apply_to_core(const InputEvent& e) {
+  if (m_recorder) m_recorder->record(e);
+  if (auto* p = std::get_if<PointerEvent>(&e))
+    m_editor.apply(*p);
+  else
+    m_editor.apply(std::get<ActionEvent>(e));
+}
+
+void Session::route_pointer(const PointerEvent& p, bool through_ui) {
+  for (const auto& q : m_palm.process(p)) {
+    if (through_ui && m_ui.wants(q)) {
+      // The UI consumes its contacts; what reaches the core (and the recording) is the
+      // action they mean, never the raw positions.
+      if (auto a = m_ui.handle(q)) {
+        a->time = q.time;
+        apply_to_core(*a);
+      }
+      continue;
+    }
+    apply_to_core(q);
+  }
+}
+
+void Session::feed_live(const InputEvent& e) {
+  if (auto* p = std::get_if<PointerEvent>(&e)) {
+    PointerEvent q = *p;
+    q.time = now();
+    route_pointer(q, true);
+  } else {
+    ActionEvent a = std::get<ActionEvent>(e);
+    a.time = now();
+    apply_to_core(a);
+  }
+}
+
+void Session::feed_trace(const InputEvent& e) {
+  if (auto* p = std::get_if<PointerEvent>(&e))
+    route_pointer(*p, false);
+  else
+    apply_to_core(e);
+}
+
+void Session::step() {
+  if (m_player)
+    for (const auto& e : m_player->due(now())) feed_trace(e);
+  m_editor.step(kSimStep);
+  if (m_recorder) m_recorder->maybe_flush(now());
+  m_clock.advance();
+}
+
+void Session::sync_ui() {
+  ui::UiState s = m_ui.state();
+  s.active_tool = std::string("tool.") + tool_name(m_editor.tool());
+  s.playing = m_editor.playing();
+  s.time = m_editor.play_time();
+  s.implemented_tools.clear();
+  for (Tool t : {Tool::ink, Tool::brush, Tool::eraser, Tool::texture, Tool::arrow, Tool::flow, Tool::gradient,
+                 Tool::cut, Tool::cells, Tool::navigate})
+    if (tool_is_implemented(t)) s.implemented_tools.push_back(std::string("tool.") + tool_name(t));
+  if (!(s == m_ui.state())) m_ui.set_state(s);
+}
+
+}  // namespace bs::app
