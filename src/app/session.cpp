@@ -17,9 +17,14 @@ Session::Session(glm::ivec2 view_px) : m_view(view_px) {
 void Session::resize(glm::ivec2 view_px) {
   m_view = view_px;
   m_ui.layout(view_px);
+  const float aspect = view_px.y > 0 ? float(view_px.x) / float(view_px.y) : 1.6f;
   PalmFilterSettings ps = m_palm.settings();
-  ps.view_aspect = view_px.y > 0 ? float(view_px.x) / float(view_px.y) : 1.6f;
+  ps.view_aspect = aspect;
   m_palm = PalmFilter(ps);
+  GestureSettings gs;
+  gs.view_aspect = aspect;
+  m_gestures = GestureRecognizer(gs);
+  m_editor.set_view_aspect(aspect);
 }
 
 void Session::start_replay(Trace trace) { m_player.emplace(std::move(trace)); }
@@ -64,6 +69,8 @@ void Session::route_pointer(const PointerEvent& p, bool through_ui) {
       continue;
     }
     apply_to_core(q);
+    if (q.source == PointerSource::touch)
+      for (const auto& a : m_gestures.process(q)) m_editor.apply(a);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/sim_clock.hpp"
+#include "input/gestures.hpp"
 #include "input/palm_filter.hpp"
 #include "input/pointer_event.hpp"
 #include "input/trace.hpp"
@@ -25,6 +26,12 @@ public:
 
   // Live input from a device, stamped with the simulation time at which it is applied.
   // Pointer events go through palm rejection and UI hit testing first.
+  //
+  // What is recorded: the contacts that passed palm rejection and reached the canvas,
+  // and the actions of UI controls and keys. Not recorded: contacts the UI consumed
+  // (their action is recorded instead) and the camera actions that touch gestures
+  // produce (a replay derives them again from the recorded touches), so nothing is
+  // applied twice on replay.
   void feed_live(const InputEvent& e);
   // Trace input: pointer events are canvas input (they skip UI hit testing, so traces
   // keep working when the layout changes); actions drive the controls.
@@ -59,6 +66,7 @@ public:
 
 private:
   void route_pointer(const PointerEvent& p, bool through_ui);
+  // Records the event (when recording) and applies it to the editor.
   void apply_to_core(const InputEvent& e);
 
   glm::ivec2 m_view;
@@ -66,6 +74,7 @@ private:
   Editor m_editor;
   ui::Ui m_ui;
   PalmFilter m_palm;
+  GestureRecognizer m_gestures;
   std::optional<TracePlayer> m_player;
   std::optional<TraceRecorder> m_recorder;
   std::string m_record_path;

@@ -27,7 +27,7 @@ Ray Camera::ray_through(glm::vec2 p) const {
   const float th = std::tan(0.5f * fov_y);
   const float sx = (2.0f * p.x - 1.0f) * th * aspect;
   const float sy = (1.0f - 2.0f * p.y) * th;
-  return {eye(), glm::normalize(forward() + sx * right() + sy * up())};
+  return Ray{eye(), glm::normalize(forward() + sx * right() + sy * up())};
 }
 
 float Camera::world_per_view_height(float depth) const { return 2.0f * depth * std::tan(0.5f * fov_y); }
@@ -56,8 +56,8 @@ void Camera::zoom(float factor) {
 
 void Camera::pan(glm::vec2 delta) {
   // Content follows the fingers: the target moves opposite to the drag.
-  const float s = world_per_view_height(distance);
-  target -= right() * (delta.x * s * aspect) - up() * (delta.y * s);
+  const float w = world_per_view_height(distance) * aspect;  // world units per view width
+  target -= right() * (delta.x * w) - up() * (delta.y * w);
 }
 
 void Camera::reset() {

@@ -7,12 +7,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-namespace bs {
+#include "mesh/ray_cast.hpp"
 
-struct Ray {
-  glm::vec3 origin;
-  glm::vec3 dir;  // unit length
-};
+namespace bs {
 
 struct Camera {
   glm::vec3 target{0.0f};
@@ -32,14 +29,16 @@ struct Camera {
   glm::mat4 view_matrix() const;
   glm::mat4 projection_matrix() const;  // near/far from the distance
 
-  // A ray through a point of the view, normalised [0,1]^2 with origin top left.
+  // A ray from the eye through a point of the view, normalised [0,1]^2 with origin top
+  // left; its direction is unit length.
   Ray ray_through(glm::vec2 view_pos) const;
   // World units per view-height unit at a given depth along forward() from the eye.
   float world_per_view_height(float depth) const;
   // Projects a world point to normalised view coordinates (and its depth along forward()).
   glm::vec3 project(glm::vec3 world) const;
 
-  // Navigation; deltas are in view units (a drag across the whole view height = 1).
+  // Navigation, as the camera.* actions give it: deltas in view widths (a drag across
+  // the whole view = 1 on either axis, see input/view_units.hpp).
   void orbit(glm::vec2 delta);
   void zoom(float factor);   // > 1 moves closer
   void pan(glm::vec2 delta);

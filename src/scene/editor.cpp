@@ -149,7 +149,65 @@ void Editor::apply(const PointerEvent& e) {
   }
 }
 
+void Editor::set_view_aspect(float aspect) {
+  if (std::isfinite(aspect) && aspect > 0) m_camera.aspect = aspect;
+}
+
+namespace {
+
+// "dx dy" as the camera actions carry it.
+std::optional<glm::vec2> parse_pair(const std::string& v) {
+  char* end = nullptr;
+  const float x = std::strtof(v.c_str(), &end);
+  if (end == v.c_str()) return std::nullopt;
+  char* end2 = nullptr;
+  const float y = std::strtof(end, &end2);
+  if (end2 == end || !std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
+  return glm::vec2{x, y};
+}
+
+}  // namespace
+
+bool Editor::apply_camera(const ActionEvent& a) {
+  if (a.name == "camera.reset") {
+    m_camera.reset();
+    return true;
+  }
+  if (a.name == "camera.preset") return m_camera.preset(a.value.c_str());
+  if (a.name == "camera.zoom") {
+    char* end = nullptr;
+    const float f = std::strtof(a.value.c_str(), &end);
+    if (end == a.value.c_str() || !std::isfinite(f) || f <= 0) return false;
+    m_camera.zoom(f);
+    return true;
+  }
+  const auto d = parse_pair(a.value);
+  if (!d) {
+    log::warn(a.name + " needs \"dx dy\", got '" + a.value + "'");
+    return false;
+  }
+  if (a.name == "camera.orbit") {
+    m_camera.orbit(*d);
+    return true;
+  }
+  if (a.name == "camera.pan") {
+    m_camera.pan(*d);
+    return true;
+  }
+  return false;
+}
+
 bool Editor::apply(const ActionEvent& a) {
+  if (a.name.starts_with("camera.")) return apply_camera(a);
+  if (a.name == "shape.category") {
+    auto c = category_from_name(a.value);
+    if (!c) {
+      log::warn("shape.category: unknown category '" + a.value + "'");
+      return false;
+    }
+    m_category = *c;
+    return true;
+  }
   if (auto t = tool_from_action(a.name)) {
     m_tool = *t;
     m_live.clear();

@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "input/pointer_event.hpp"
+#include "scene/camera.hpp"
 #include "scene/document.hpp"
+#include "scene/shape.hpp"
 
 namespace bs {
 
@@ -32,6 +34,8 @@ public:
   // Returns false (and logs) for an action that is known but does nothing yet, or whose
   // value is unusable; the event is otherwise ignored, never fatal.
   bool apply(const ActionEvent& a);
+  // camera.* actions; false for a value that is not usable.
+  bool apply_camera(const ActionEvent& a);
   void step(double dt);
 
   const Document& document() const { return m_doc; }
@@ -39,6 +43,9 @@ public:
   std::vector<Stroke> live_strokes() const;
 
   Tool tool() const { return m_tool; }
+  const Camera& camera() const { return m_camera; }
+  void set_view_aspect(float aspect);
+  ShapeCategory category() const { return m_category; }
   bool playing() const { return m_playing; }
   double play_time() const { return m_play_time; }
   std::size_t undo_depth() const { return m_undo.size(); }
@@ -58,6 +65,8 @@ private:
   std::map<std::int32_t, Stroke> m_live;    // contact id -> stroke in progress
   std::map<std::int32_t, bool> m_erasing;   // eraser contact id -> it has already taken its undo snapshot
   std::vector<Document> m_undo, m_redo;     // snapshots of user input (small: no geometry)
+  Camera m_camera;
+  ShapeCategory m_category = ShapeCategory::vessel;
   bool m_playing = false;
   double m_play_time = 0.0;
 };

@@ -17,7 +17,7 @@ struct StrokeSample {
 
 struct Stroke {
   std::vector<StrokeSample> samples;
-  glm::vec4 color{0.09f, 0.08f, 0.07f, 1.0f};  // linear RGBA; the default is the pen's ink
+  glm::vec4 color{0.018f, 0.016f, 0.014f, 1.0f};  // linear RGBA; the default is the pen's near-black ink
   // Full width at pressure 1, as a fraction of the view height (so ink keeps its look
   // when the window is resized).
   float width = 0.006f;

@@ -1,0 +1,9 @@
+#version 300 es
+// One triangle covering the viewport, from gl_VertexID (no vertex buffer).
+out vec2 v_uv;  // [0,1]^2 over the viewport, origin bottom left (GL convention)
+
+void main() {
+  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  v_uv = p;
+  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

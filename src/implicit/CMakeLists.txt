@@ -1,0 +1,5 @@
+add_library(bs_implicit
+  primitive.cpp
+  field.cpp
+)
+target_link_libraries(bs_implicit PUBLIC bs_core)

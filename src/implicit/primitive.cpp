@@ -1,0 +1,223 @@
+#include "implicit/primitive.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "implicit/scalis_kernel.hpp"
+
+namespace bs {
+namespace {
+
+using scalis::kSupport;
+using scalis::kSupport2;
+
+const double kSegNorm = scalis::segment_normalisation();
+const double kPointNorm = scalis::point_normalisation();
+
+constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                               0.8611363115940526};
+constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                               0.3478548451374538};
+// A piece of the support interval spans at most this radius ratio.
+constexpr double kPieceRatio = 1.3;
+constexpr int kMaxPieces = 48;
+
+struct Window {
+  double t0 = 0.0, t1 = -1.0;
+  bool empty() const { return !(t1 > t0); }
+};
+
+// Part of [0, L] where |p - s(t)| < R (r(t) + extra): with w = p - a,
+// (1 - (R k)^2) t^2 - 2 (w.u + R^2 (ra + extra) k) t + |w|^2 - R^2 (ra + extra)^2 < 0.
+Window support_window(const Primitive& s, double pw, double w2, double extra) {
+  const double alpha = kSupport * (s.ra + extra);
+  const double beta = kSupport * s.slope;
+  const double A = 1.0 - beta * beta;
+  const double b = -(pw + alpha * beta);
+  const double C = w2 - alpha * alpha;
+  double lo = 0.0, hi = s.length;
+  if (std::abs(A) < 1e-12) {
+    if (std::abs(b) < 1e-300) {
+      if (C >= 0.0) return {};
+    } else if (b > 0.0) {
+      hi = std::min(hi, -C / (2.0 * b));
+    } else {
+      lo = std::max(lo, -C / (2.0 * b));
+    }
+  } else {
+    const double disc = b * b - A * C;
+    if (A > 0.0) {
+      if (disc <= 0.0) return {};
+      const double sq = std::sqrt(disc);
+      // Stable roots of A t^2 + 2 b t + C.
+      const double q = -(b + std::copysign(sq, b));
+      double r1 = q / A, r2 = (q != 0.0) ? C / q : r1;
+      if (r1 > r2) std::swap(r1, r2);
+      lo = std::max(lo, r1);
+      hi = std::min(hi, r2);
+    } else if (disc > 0.0) {
+      // A steep cone: the set is outside the roots and the apex lies between them, so
+      // the valid piece is the one on the side where the radius is positive.
+      const double sq = std::sqrt(disc);
+      double r1 = (-b + sq) / A, r2 = (-b - sq) / A;
+      if (r1 > r2) std::swap(r1, r2);
+      if (beta > 0.0) lo = std::max(lo, r2);
+      else hi = std::min(hi, r1);
+    }
+  }
+  return {lo, hi};
+}
+
+// Calls body(t, weight) on the quadrature nodes of the window split by radius ratio.
+template <class Body>
+void integrate(const Primitive& s, Window win, Body&& body) {
+  const double r0 = s.ra + s.slope * win.t0;
+  const double r1 = s.ra + s.slope * win.t1;
+  const double ratio = std::max(r0, r1) / std::max(std::min(r0, r1), 1e-300);
+  int pieces = 1;
+  if (ratio > kPieceRatio && s.slope != 0.0)
+    pieces = std::min(kMaxPieces, int(std::ceil(std::log(ratio) / std::log(kPieceRatio))));
+  double ta = win.t0;
+  // Breakpoints at geometrically spaced radii keep every piece equally far (relatively)
+  // from the pole of 1/r.
+  const double q = pieces > 1 ? std::pow(r1 / r0, 1.0 / pieces) : 1.0;
+  double ri = r0;
+  for (int i = 0; i < pieces; ++i) {
+    double tb = win.t1;
+    if (i + 1 < pieces) {
+      ri *= q;
+      tb = (ri - s.ra) / s.slope;
+    }
+    const double half = 0.5 * (tb - ta), mid = 0.5 * (ta + tb);
+    for (int q = 0; q < 4; ++q) body(mid + half * kGaussX[q], half * kGaussW[q]);
+    ta = tb;
+  }
+}
+
+// The box is computed in float while the support test is in double: a few ulps of slack
+// keep every point of the support inside the box.
+float box_slack(const AABB& b) {
+  const glm::vec3 m = glm::max(glm::abs(b.min), glm::abs(b.max));
+  return 4e-7f * std::max({m.x, m.y, m.z}) + 1e-30f;
+}
+
+}  // namespace
+
+Primitive Primitive::make_point(const glm::vec3& c, float r, float weight) {
+  Primitive p;
+  p.kind = Kind::point;
+  p.a = glm::dvec3(c);
+  p.ra = r;
+  p.weight = weight;
+  const glm::vec3 e(float(kSupport * r));
+  p.box = AABB{c - e, c + e};
+  p.box = p.box.expanded(box_slack(p.box));
+  return p;
+}
+
+Primitive Primitive::make_segment(const glm::vec3& a, const glm::vec3& b, float ra, float rb,
+                                  float weight) {
+  const glm::dvec3 da(a), db(b);
+  const double len = glm::length(db - da);
+  if (!(len > 1e-6 * std::max(ra, rb))) return make_point(0.5f * (a + b), std::max(ra, rb), weight);
+  Primitive p;
+  p.kind = Kind::segment;
+  p.a = da;
+  p.u = (db - da) / len;
+  p.length = len;
+  p.ra = ra;
+  p.slope = (double(rb) - double(ra)) / len;
+  p.weight = weight;
+  // The support is a union of balls whose centre and radius are linear in t: its extent
+  // along every axis is reached at an end.
+  const glm::vec3 ea(float(kSupport * ra)), eb(float(kSupport * rb));
+  p.box = AABB{glm::min(a - ea, b - eb), glm::max(a + ea, b + eb)};
+  p.box = p.box.expanded(box_slack(p.box));
+  return p;
+}
+
+double primitive_value(const Primitive& s, const glm::dvec3& p) {
+  const glm::dvec3 w = p - s.a;
+  const double w2 = glm::dot(w, w);
+  if (s.kind == Primitive::Kind::point) {
+    return s.weight * kPointNorm * scalis::kernel(w2 / (s.ra * s.ra));
+  }
+  const double pw = glm::dot(w, s.u);
+  const Window win = support_window(s, pw, w2, 0.0);
+  if (win.empty()) return 0.0;
+  double sum = 0.0;
+  integrate(s, win, [&](double t, double wq) {
+    const double r = s.ra + s.slope * t;
+    const double d2 = w2 - 2.0 * t * pw + t * t;
+    sum += wq * scalis::kernel(d2 / (r * r)) / r;
+  });
+  return s.weight * kSegNorm * sum;
+}
+
+double primitive_value_gradient(const Primitive& s, const glm::dvec3& p, glm::dvec3& grad) {
+  const glm::dvec3 w = p - s.a;
+  const double w2 = glm::dot(w, w);
+  if (s.kind == Primitive::Kind::point) {
+    const double inv_r2 = 1.0 / (s.ra * s.ra);
+    const double y = w2 * inv_r2;
+    grad += (s.weight * kPointNorm * scalis::kernel_dy(y) * 2.0 * inv_r2) * w;
+    return s.weight * kPointNorm * scalis::kernel(y);
+  }
+  const double pw = glm::dot(w, s.u);
+  const Window win = support_window(s, pw, w2, 0.0);
+  if (win.empty()) return 0.0;
+  double sum = 0.0;
+  glm::dvec3 g(0.0);
+  integrate(s, win, [&](double t, double wq) {
+    const double r = s.ra + s.slope * t;
+    const double inv_r2 = 1.0 / (r * r);
+    const double d2 = w2 - 2.0 * t * pw + t * t;
+    const double y = d2 * inv_r2;
+    sum += wq * scalis::kernel(y) / r;
+    // d/dp g(|p - s|^2 / r^2) / r = g'(y) 2 (p - s) / r^3
+    g += (wq * scalis::kernel_dy(y) * 2.0 * inv_r2 / r) * (w - t * s.u);
+  });
+  grad += (s.weight * kSegNorm) * g;
+  return s.weight * kSegNorm * sum;
+}
+
+void primitive_bounds(const Primitive& s, const glm::dvec3& p, double reach, double& lo,
+                      double& hi) {
+  const glm::dvec3 w = p - s.a;
+  const double w2 = glm::dot(w, w);
+  double kmin = 0.0, kmax = 0.0;
+  if (s.kind == Primitive::Kind::point) {
+    const double d = std::sqrt(w2);
+    const double near = std::max(0.0, d - reach), far = d + reach;
+    const double inv_r2 = 1.0 / (s.ra * s.ra);
+    kmax = kPointNorm * scalis::kernel(near * near * inv_r2);
+    kmin = kPointNorm * scalis::kernel(far * far * inv_r2);
+  } else {
+    const double pw = glm::dot(w, s.u);
+    // Points of the ball reach the support of s(t) when |p - s(t)| - reach < R r(t).
+    const Window win = support_window(s, pw, w2, reach / kSupport);
+    if (win.empty()) return;
+    double smin = 0.0, smax = 0.0;
+    integrate(s, win, [&](double t, double wq) {
+      const double r = s.ra + s.slope * t;
+      const double inv_r2 = 1.0 / (r * r);
+      const double d = std::sqrt(std::max(0.0, w2 - 2.0 * t * pw + t * t));
+      const double near = std::max(0.0, d - reach), far = d + reach;
+      smax += wq * scalis::kernel(near * near * inv_r2) / r;
+      smin += wq * scalis::kernel(far * far * inv_r2) / r;
+    });
+    kmax = kSegNorm * smax;
+    kmin = kSegNorm * smin;
+  }
+  if (s.weight >= 0.0) {
+    lo += s.weight * kmin;
+    hi += s.weight * kmax;
+  } else {
+    lo += s.weight * kmax;
+    hi += s.weight * kmin;
+  }
+}
+
+}  // namespace bs

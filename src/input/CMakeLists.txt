@@ -1,0 +1,15 @@
+# Device-neutral input: events, the action registry, trace files (record/replay), palm
+# rejection, gestures and the pure half of the libinput adapter. No SDL, GL or libinput.
+add_library(bs_input
+  pointer_event.cpp
+  number_text.cpp
+  actions.cpp
+  trace_validator.cpp
+  trace.cpp
+  trace_recorder.cpp
+  trace_player.cpp
+  palm_filter.cpp
+  gestures.cpp
+  libinput_translate.cpp
+)
+target_link_libraries(bs_input PUBLIC bs_core PRIVATE nlohmann_json::nlohmann_json)

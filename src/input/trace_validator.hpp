@@ -1,0 +1,48 @@
+#pragma once
+// The rules a trace's events obey, checked one event at a time against the events before
+// it: times finite, >= 0 and non-decreasing; positions, pressure and size in [0,1]; tilt
+// in [-90,90] degrees; eraser and tilt only on pens; a pointer goes down before it moves
+// (except pen and mouse hover moves), up or cancel; an id is down at most once at a time
+// (whatever its source, so consumers may key contacts by id alone); action names
+// registered and their values valid (actions.hpp).
+//
+// load_trace checks each parsed event with it; TraceRecorder checks each live event so
+// that what it saves always loads again.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "input/pointer_event.hpp"
+
+namespace bs {
+
+struct TraceIssue {
+  std::string field;   // the trace-file field at fault ("x", "phase", "value", ...)
+  std::string reason;  // e.g. "1.7 is outside [0,1]"
+};
+
+class TraceValidator {
+public:
+  // Checks `event`; when it is acceptable, canonicalises an action's value in place,
+  // updates the contact state and returns nullopt. A refused event changes nothing.
+  std::optional<TraceIssue> accept(InputEvent& event);
+
+  // The source of contact `id` when it is down.
+  std::optional<PointerSource> down_source(std::int32_t id) const;
+  double last_time() const { return m_last_time; }
+  std::size_t contacts_down() const { return m_down.size(); }
+
+  // Shared by the parser, which checks the JSON doubles before they are narrowed.
+  static std::optional<std::string> check_unit(double v);       // [0,1]
+  static std::optional<std::string> check_time(double t);       // finite, >= 0
+  static std::optional<std::string> check_tilt(double degrees);  // [-90,90]
+
+private:
+  std::optional<TraceIssue> check_pointer(const PointerEvent& e) const;
+
+  double m_last_time = 0.0;
+  std::map<std::int32_t, PointerSource> m_down;  // ordered: no hash-order effects
+};
+
+}  // namespace bs

@@ -1,0 +1,7 @@
+add_library(bs_mesh
+  polygonizer.cpp
+  mesh_measure.cpp
+  mesh_topology.cpp
+  ray_cast.cpp
+)
+target_link_libraries(bs_mesh PUBLIC bs_implicit bs_core)

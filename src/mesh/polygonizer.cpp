@@ -1,0 +1,579 @@
+#include "mesh/polygonizer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <thread>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+#include "core/log.hpp"
+#include "implicit/scalis_kernel.hpp"
+
+namespace bs {
+namespace {
+
+using detail::BlockCoord;
+using detail::BlockMesh;
+using detail::EdgeKey;
+
+constexpr int kBlock = 8;                 // cells per block edge
+constexpr int kCorners = kBlock + 1;      // corners per block edge
+constexpr int kLeaf = 2;                  // cells per octree leaf edge
+constexpr std::size_t kMinBlocksPerThread = 256;
+constexpr double kIso = scalis::kIso;
+constexpr double kBoundMargin = 0.02;     // relative slack on the interval bounds
+constexpr double kEdgeClamp = 1e-3;       // crossing kept this far (relative) from corners
+// Value given to corners outside the clip region: clearly outside the surface.
+constexpr double kClipped = -kIso;
+
+struct EdgeKeyHash {
+  std::size_t operator()(const EdgeKey& k) const {
+    std::uint64_t h = std::uint64_t(std::uint32_t(k.x)) * 0x9E3779B97F4A7C15ULL;
+    h ^= (std::uint64_t(std::uint32_t(k.y)) + 0x632BE59BD9B4E019ULL + (h << 6) + (h >> 2));
+    h ^= (std::uint64_t(std::uint32_t(k.z)) * 0xC2B2AE3D27D4EB4FULL + (h << 6) + (h >> 2));
+    h ^= std::uint64_t(k.dir) * 0x165667B19E3779F9ULL;
+    return std::size_t(h ^ (h >> 29));
+  }
+};
+
+// The 6 Kuhn tetrahedra of a cube, as cube-corner indices (bit 0 = +x, 1 = +y, 2 = +z),
+// each listed with positive orientation.
+struct Tables {
+  std::array<std::array<std::uint8_t, 4>, 6> tets{};
+  // Per tet-local inside mask (bit v = vertex v inside): the triangles as edges (pairs of
+  // tet-local vertices). Two-inside cases store the quad cycle (4 edges) instead.
+  struct Case {
+    std::uint8_t count = 0;   // 0, 3 (one triangle) or 4 (quad)
+    std::array<std::array<std::uint8_t, 2>, 4> edges{};
+  };
+  std::array<Case, 16> cases{};
+
+  Tables() {
+    const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {1, 0, 2}, {2, 1, 0}};
+    for (int t = 0; t < 6; ++t) {
+      const int a = perms[t][0], b = perms[t][1];
+      std::uint8_t v1 = std::uint8_t(1 << a), v2 = std::uint8_t((1 << a) | (1 << b));
+      // det(e_a, e_a + e_b, e_a + e_b + e_c) = sign of (a, b, c): odd ones get v1, v2 swapped.
+      if (t >= 3) std::swap(v1, v2);
+      tets[t] = {0, v1, v2, 7};
+    }
+    // Even permutations of (0, 1, 2, 3): prefixes pick the orientation-preserving order.
+    std::vector<std::array<int, 4>> even;
+    std::array<int, 4> p{0, 1, 2, 3};
+    do {
+      int inversions = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) inversions += p[i] > p[j];
+      if (inversions % 2 == 0) even.push_back(p);
+    } while (std::next_permutation(p.begin(), p.end()));
+    for (int mask = 1; mask < 15; ++mask) {
+      const int n = __builtin_popcount(unsigned(mask));
+      Case& c = cases[mask];
+      for (const auto& e : even) {
+        auto in = [&](int v) { return (mask >> v) & 1; };
+        if (n == 1 && in(e[0])) {
+          // Normal away from the lone inside vertex.
+          c.count = 3;
+          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[1])};
+          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
+          c.edges[2] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
+          break;
+        }
+        if (n == 3 && !in(e[0])) {
+          // Normal towards the lone outside vertex: the reversed triangle.
+          c.count = 3;
+          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[1])};
+          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
+          c.edges[2] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
+          break;
+        }
+        if (n == 2 && in(e[0]) && in(e[1])) {
+          // Inside {i, j}, outside {k, l}: the cycle ik, il, jl, jk faces outward.
+          c.count = 4;
+          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
+          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
+          c.edges[2] = {std::uint8_t(e[1]), std::uint8_t(e[3])};
+          c.edges[3] = {std::uint8_t(e[1]), std::uint8_t(e[2])};
+          break;
+        }
+      }
+    }
+  }
+};
+
+const Tables& tables() {
+  static const Tables t;
+  return t;
+}
+
+// Root in (0, 1) of the cubic Hermite interpolant of the field along an edge (values
+// f0, f1 and derivatives d0, d1 per edge length): a few Newton steps from the linear
+// guess t, kept inside the bracket that holds the crossing (bisection when Newton leaves it).
+double hermite_root(double f0, double f1, double d0, double d1, double t) {
+  double a = 0.0, b = 1.0;
+  const bool inside0 = f0 > kIso;
+  for (int it = 0; it < 4; ++it) {
+    const double t2 = t * t, t3 = t2 * t;
+    const double h = (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * f1 +
+                     (t3 - t2) * d1 - kIso;
+    const double dh = (6 * t2 - 6 * t) * f0 + (3 * t2 - 4 * t + 1) * d0 + (-6 * t2 + 6 * t) * f1 +
+                      (3 * t2 - 2 * t) * d1;
+    ((h + kIso > kIso) == inside0 ? a : b) = t;
+    double next = dh != 0.0 ? t - h / dh : 0.5 * (a + b);
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    t = next;
+  }
+  return std::clamp(t, kEdgeClamp, 1.0 - kEdgeClamp);
+}
+
+struct Lattice {
+  double h = 0.0;
+  AABB clip;  // corners outside are outside the surface
+  bool refine = true;
+
+  glm::dvec3 corner(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return {double(i) * h, double(j) * h, double(k) * h};
+  }
+  bool clipped(const glm::dvec3& p) const {
+    return p.x < clip.min.x || p.y < clip.min.y || p.z < clip.min.z || p.x > clip.max.x ||
+           p.y > clip.max.y || p.z > clip.max.z;
+  }
+};
+
+AABB block_box(const Lattice& lat, BlockCoord b) {
+  const glm::dvec3 lo = lat.corner(std::int64_t(b.x) * kBlock, std::int64_t(b.y) * kBlock,
+                                   std::int64_t(b.z) * kBlock);
+  const glm::dvec3 hi = lat.corner(std::int64_t(b.x + 1) * kBlock, std::int64_t(b.y + 1) * kBlock,
+                                   std::int64_t(b.z + 1) * kBlock);
+  return AABB{glm::vec3(lo), glm::vec3(hi)};
+}
+
+// Per-thread scratch, reused across blocks.
+struct Scratch {
+  std::vector<std::uint32_t> prims, leaf_prims;
+  std::vector<double> values = std::vector<double>(kCorners * kCorners * kCorners);
+  std::vector<glm::dvec3> grads = std::vector<glm::dvec3>(kCorners * kCorners * kCorners);
+  std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 7);
+  std::vector<std::array<int, 3>> leaves;
+};
+
+class BlockMesher {
+public:
+  BlockMesher(const Field& field, const Lattice& lat, BlockCoord block, Scratch& scratch, BlockMesh& out)
+      : m_field(field), m_lat(lat), m_block(block), m_s(scratch), m_out(out) {
+    m_origin[0] = std::int64_t(block.x) * kBlock;
+    m_origin[1] = std::int64_t(block.y) * kBlock;
+    m_origin[2] = std::int64_t(block.z) * kBlock;
+  }
+
+  void run() {
+    m_out = BlockMesh{};
+    const AABB box = block_box(m_lat, m_block);
+    if (!box.overlaps(m_lat.clip)) return;
+    m_field.query(box.expanded(float(m_lat.h) * 1e-3f), m_s.prims);
+    if (m_s.prims.empty()) return;
+    m_s.leaves.clear();
+    cull(0, 0, 0, kBlock);
+    if (m_s.leaves.empty()) return;
+    std::fill(m_s.values.begin(), m_s.values.end(), std::numeric_limits<double>::quiet_NaN());
+    std::fill(m_s.edge_vertex.begin(), m_s.edge_vertex.end(), -1);
+    for (const auto& leaf : m_s.leaves) {
+      // Primitives reaching this leaf: every one whose support holds a point of the leaf
+      // overlaps its box, so values are the same (bit for bit, same order) as with the
+      // block's list, only cheaper.
+      const glm::dvec3 lo = world(leaf[0], leaf[1], leaf[2]);
+      const glm::dvec3 hi = world(leaf[0] + kLeaf, leaf[1] + kLeaf, leaf[2] + kLeaf);
+      const AABB leaf_box = AABB{glm::vec3(lo), glm::vec3(hi)}.expanded(float(m_lat.h) * 1e-3f);
+      m_s.leaf_prims.clear();
+      for (std::uint32_t id : m_s.prims)
+        if (m_field.primitives()[id].box.overlaps(leaf_box)) m_s.leaf_prims.push_back(id);
+      for (int dz = 0; dz < kLeaf; ++dz)
+        for (int dy = 0; dy < kLeaf; ++dy)
+          for (int dx = 0; dx < kLeaf; ++dx) cell(leaf[0] + dx, leaf[1] + dy, leaf[2] + dz);
+    }
+  }
+
+private:
+  static int corner_index(int x, int y, int z) { return (z * kCorners + y) * kCorners + x; }
+
+  glm::dvec3 world(int x, int y, int z) const {
+    return m_lat.corner(m_origin[0] + x, m_origin[1] + y, m_origin[2] + z);
+  }
+
+  // Octree over the block: keeps the leaves where the surface may pass.
+  void cull(int x, int y, int z, int size) {
+    const glm::dvec3 lo = world(x, y, z), hi = world(x + size, y + size, z + size);
+    const AABB node{glm::vec3(lo), glm::vec3(hi)};
+    if (!node.overlaps(m_lat.clip)) return;
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double reach = 0.5 * glm::length(hi - lo);
+    double fmin = 0.0, fmax = 0.0;
+    for (std::uint32_t id : m_s.prims) {
+      const Primitive& prim = m_field.primitives()[id];
+      if (!prim.box.overlaps(node)) continue;
+      primitive_bounds(prim, centre, reach, fmin, fmax);
+    }
+    if (fmax + kBoundMargin * std::abs(fmax) + 1e-9 < kIso) return;  // all outside
+    const bool fully_clipped_in = m_lat.clip.contains(node.min) && m_lat.clip.contains(node.max);
+    if (fully_clipped_in && fmin - kBoundMargin * std::abs(fmin) > kIso) return;  // all inside
+    if (size <= kLeaf) {
+      m_s.leaves.push_back({x, y, z});
+      return;
+    }
+    const int half = size / 2;
+    for (int c = 0; c < 8; ++c)
+      cull(x + (c & 1) * half, y + ((c >> 1) & 1) * half, z + ((c >> 2) & 1) * half, half);
+  }
+
+  // Value (and gradient, kept for the vertices) at a block corner, computed once.
+  double value(int x, int y, int z) {
+    const int ci = corner_index(x, y, z);
+    double& v = m_s.values[ci];
+    if (std::isnan(v)) {
+      const glm::dvec3 p = world(x, y, z);
+      glm::dvec3 grad(0.0);
+      if (m_lat.clipped(p)) {
+        v = kClipped;
+      } else {
+        double sum = 0.0;
+        // Skipping primitives whose box misses p changes nothing (they add exact zeros).
+        const glm::vec3 pf(p);
+        for (std::uint32_t id : m_s.leaf_prims) {
+          const Primitive& prim = m_field.primitives()[id];
+          if (prim.box.contains(pf)) sum += primitive_value_gradient(prim, p, grad);
+        }
+        v = sum;
+      }
+      m_s.grads[ci] = grad;
+    }
+    return v;
+  }
+
+  void cell(int x, int y, int z) {
+    double f[8];
+    unsigned mask = 0;
+    for (int c = 0; c < 8; ++c) {
+      f[c] = value(x + (c & 1), y + ((c >> 1) & 1), z + ((c >> 2) & 1));
+      if (f[c] > kIso) mask |= 1u << c;
+    }
+    if (mask == 0 || mask == 255) return;
+    const Tables& tab = tables();
+    for (const auto& tet : tab.tets) {
+      unsigned tmask = 0;
+      for (int v = 0; v < 4; ++v)
+        if (mask & (1u << tet[v])) tmask |= 1u << v;
+      const Tables::Case& cs = tab.cases[tmask];
+      if (cs.count == 0) continue;
+      std::uint32_t vid[4];
+      for (int e = 0; e < cs.count; ++e)
+        vid[e] = edge_vertex(x, y, z, tet[cs.edges[e][0]], tet[cs.edges[e][1]], f);
+      if (cs.count == 3) {
+        m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[2]});
+      } else {
+        // Split the quad along its shorter diagonal (better triangles; either is manifold).
+        const auto& P = m_out.positions;
+        const float d02 = glm::dot(P[vid[0]] - P[vid[2]], P[vid[0]] - P[vid[2]]);
+        const float d13 = glm::dot(P[vid[1]] - P[vid[3]], P[vid[1]] - P[vid[3]]);
+        if (d02 <= d13) {
+          m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[2], vid[0], vid[2], vid[3]});
+        } else {
+          m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[3], vid[1], vid[2], vid[3]});
+        }
+      }
+    }
+  }
+
+  // Vertex on the lattice edge between cube corners ca and cb of cell (x, y, z).
+  std::uint32_t edge_vertex(int x, int y, int z, int ca, int cb, const double* f) {
+    // Kuhn edges always go in a positive direction: the lower corner is the bitwise AND.
+    const int lo_c = ca & cb, dir = ca ^ cb;
+    const int lx = x + (lo_c & 1), ly = y + ((lo_c >> 1) & 1), lz = z + ((lo_c >> 2) & 1);
+    std::int32_t& slot = m_s.edge_vertex[corner_index(lx, ly, lz) * 7 + dir - 1];
+    if (slot >= 0) return std::uint32_t(slot);
+    const int hi_c = lo_c | dir;
+    const double f0 = f[lo_c], f1 = f[hi_c];
+    const glm::dvec3 p0 = world(lx, ly, lz);
+    const glm::dvec3 p1 = world(lx + (dir & 1), ly + ((dir >> 1) & 1), lz + ((dir >> 2) & 1));
+    double t = std::clamp((kIso - f0) / (f1 - f0), kEdgeClamp, 1.0 - kEdgeClamp);
+    glm::dvec3 normal(0.0);
+    const bool clip_edge = f0 == kClipped || f1 == kClipped;
+    if (!clip_edge) {
+      const glm::dvec3& g0 = m_s.grads[corner_index(lx, ly, lz)];
+      const glm::dvec3& g1 =
+          m_s.grads[corner_index(lx + (dir & 1), ly + ((dir >> 1) & 1), lz + ((dir >> 2) & 1))];
+      if (m_lat.refine) t = hermite_root(f0, f1, glm::dot(g0, p1 - p0), glm::dot(g1, p1 - p0), t);
+      normal = -((1.0 - t) * g0 + t * g1);
+    } else if ((f0 > kIso) != (f1 > kIso)) {
+      // The clip region cuts the surface here. The vertex goes where the edge leaves the
+      // clip box (a flat cap, with the clip face's normal), unless the real surface comes
+      // first along the edge.
+      const bool out_is_1 = f1 == kClipped;
+      const glm::dvec3 pin = out_is_1 ? p0 : p1, pout = out_is_1 ? p1 : p0;
+      const double fin = out_is_1 ? f0 : f1;
+      double t_exit = 1.0;
+      int axis = 0;
+      double side = 1.0;
+      for (int a = 0; a < 3; ++a) {
+        const double d = pout[a] - pin[a];
+        if (pout[a] < m_lat.clip.min[a] && d != 0.0) {
+          const double ta = (m_lat.clip.min[a] - pin[a]) / d;
+          if (ta < t_exit) t_exit = ta, axis = a, side = -1.0;
+        } else if (pout[a] > m_lat.clip.max[a] && d != 0.0) {
+          const double ta = (m_lat.clip.max[a] - pin[a]) / d;
+          if (ta < t_exit) t_exit = ta, axis = a, side = 1.0;
+        }
+      }
+      double freal = 0.0;
+      for (std::uint32_t id : m_s.leaf_prims) freal += primitive_value(m_field.primitives()[id], pout);
+      double t_in = t_exit;
+      if (freal <= kIso && freal != fin) t_in = std::min(t_exit, (kIso - fin) / (freal - fin));
+      if (t_in < t_exit) {
+        glm::dvec3 grad(0.0);
+        const glm::dvec3 x1 = pin + t_in * (pout - pin);
+        for (std::uint32_t id : m_s.leaf_prims)
+          primitive_value_gradient(m_field.primitives()[id], x1, grad);
+        normal = -grad;
+      } else {
+        normal[axis] = side;
+      }
+      t = std::clamp(out_is_1 ? t_in : 1.0 - t_in, kEdgeClamp, 1.0 - kEdgeClamp);
+    }
+    const double len = glm::length(normal);
+    if (!(len > 1e-30)) normal = (f0 > kIso) ? (p1 - p0) : (p0 - p1);  // inside -> outside
+    const glm::vec3 pos(p0 + t * (p1 - p0));
+    const std::uint32_t id = std::uint32_t(m_out.positions.size());
+    m_out.positions.push_back(pos);
+    m_out.normals.push_back(glm::normalize(glm::vec3(normal)));
+    m_out.keys.push_back(EdgeKey{std::int32_t(m_origin[0] + lx), std::int32_t(m_origin[1] + ly),
+                                 std::int32_t(m_origin[2] + lz), std::uint8_t(dir)});
+    // On a block face (a coordinate the edge does not move along is 0 or kBlock): the
+    // neighbour block may make the same vertex.
+    bool shared = false;
+    const int local[3] = {lx, ly, lz};
+    for (int a = 0; a < 3; ++a)
+      if (!((dir >> a) & 1) && (local[a] == 0 || local[a] == kBlock)) shared = true;
+    m_out.shared.push_back(shared ? 1 : 0);
+    slot = std::int32_t(id);
+    return id;
+  }
+
+  const Field& m_field;
+  const Lattice& m_lat;
+  BlockCoord m_block;
+  std::int64_t m_origin[3];
+  Scratch& m_s;
+  BlockMesh& m_out;
+};
+
+// Blocks overlapping the support of some positive primitive, inside the clip, sorted.
+std::vector<BlockCoord> candidate_blocks(const Field& field, const Lattice& lat) {
+  std::vector<BlockCoord> blocks;
+  const double bs = lat.h * kBlock;
+  for (const Primitive& p : field.primitives()) {
+    if (p.weight <= 0.0 || !p.box.overlaps(lat.clip)) continue;
+    const glm::vec3 lo = glm::max(p.box.min, lat.clip.min), hi = glm::min(p.box.max, lat.clip.max);
+    const auto b0 = glm::ivec3(glm::floor(glm::dvec3(lo) / bs));
+    const auto b1 = glm::ivec3(glm::floor(glm::dvec3(hi) / bs));
+    for (int z = b0.z; z <= b1.z; ++z)
+      for (int y = b0.y; y <= b1.y; ++y)
+        for (int x = b0.x; x <= b1.x; ++x) blocks.push_back({x, y, z});
+  }
+  std::sort(blocks.begin(), blocks.end());
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+  return blocks;
+}
+
+// Meshes `todo` (indices into `blocks`) into `results`; false when cancelled.
+bool mesh_blocks(const Field& field, const Lattice& lat, const std::vector<BlockCoord>& blocks,
+                 const std::vector<std::size_t>& todo, std::vector<BlockMesh*>& results,
+                 const PolygonizeSettings& settings) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto worker = [&](bool reporter) {
+    Scratch scratch;
+    for (;;) {
+      if (settings.job.cancelled()) {
+        stop = true;
+        return;
+      }
+      const std::size_t i = next.fetch_add(1);
+      if (i >= todo.size()) return;
+      BlockMesher(field, lat, blocks[todo[i]], scratch, *results[i]).run();
+      // Only the calling thread reports, so the callback never runs concurrently.
+      if (reporter && (i % 16 == 0)) settings.job.report(float(i) / float(todo.size()));
+    }
+  };
+  // Small jobs (a cell: ~200 blocks, ~2 ms) stay on the calling thread: on a busy 2-core
+  // board the second thread's start and scheduling latency costs more than it saves.
+  const unsigned extra = todo.size() >= kMinBlocksPerThread ? std::min(7u, std::max(1u, settings.threads) - 1) : 0;
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < extra; ++t) threads.emplace_back(worker, false);
+  worker(true);
+  for (auto& t : threads) t.join();
+  if (stop || settings.job.cancelled()) return false;
+  settings.job.report(1.0f);
+  return true;
+}
+
+TriMesh assemble(const std::vector<const BlockMesh*>& meshes) {
+  TriMesh mesh;
+  std::size_t nv = 0, ni = 0, nshared = 0;
+  for (const BlockMesh* b : meshes) {
+    nv += b->positions.size();
+    ni += b->indices.size();
+    for (auto s : b->shared) nshared += s;
+  }
+  mesh.positions.reserve(nv);
+  mesh.normals.reserve(nv);
+  mesh.indices.reserve(ni);
+  // Lookups only: indices are assigned in block order, never by map iteration.
+  std::unordered_map<EdgeKey, std::uint32_t, EdgeKeyHash> welded;
+  welded.reserve(nshared);
+  std::vector<std::uint32_t> remap;
+  for (const BlockMesh* b : meshes) {
+    remap.resize(b->positions.size());
+    for (std::size_t v = 0; v < b->positions.size(); ++v) {
+      if (b->shared[v]) {
+        auto [it, inserted] = welded.try_emplace(b->keys[v], std::uint32_t(mesh.positions.size()));
+        remap[v] = it->second;
+        if (!inserted) continue;
+      } else {
+        remap[v] = std::uint32_t(mesh.positions.size());
+      }
+      mesh.positions.push_back(b->positions[v]);
+      mesh.normals.push_back(b->normals[v]);
+    }
+    for (std::uint32_t i : b->indices) mesh.indices.push_back(remap[i]);
+  }
+  return mesh;
+}
+
+// The lattice for `settings`, or nullopt when there is nothing to mesh.
+std::optional<Lattice> make_lattice(const Field& field, const PolygonizeSettings& settings, float cell) {
+  if (!field.has_positive()) return std::nullopt;
+  Lattice lat;
+  lat.refine = settings.refine;
+  // Without a clip region nothing is clipped: outside every positive support the field
+  // is <= 0 anyway, and a clip that followed the field's bounds would move with every edit
+  // (changing blocks the edit did not touch).
+  AABB region = field.bounds();
+  lat.clip = AABB{glm::vec3(-std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::max())};
+  if (!settings.bounds.empty()) {
+    const AABB& b = settings.bounds;
+    region = AABB{glm::max(region.min, b.min), glm::min(region.max, b.max)};
+    if (region.empty()) return std::nullopt;
+    lat.clip = b;
+  }
+  double h = cell > 0.0f && std::isfinite(cell) ? cell : default_cell_size(field);
+  const glm::vec3 ext = region.size();
+  const double longest = std::max({ext.x, ext.y, ext.z});
+  if (!(h > 0.0) || !std::isfinite(longest)) return std::nullopt;
+  if (longest / h > kMaxCellsPerAxis) {
+    log::warn("polygonize: cell size " + std::to_string(h) + " coarsened to keep " +
+              std::to_string(kMaxCellsPerAxis) + " cells per axis");
+    h = longest / kMaxCellsPerAxis;
+  }
+  const glm::vec3 far = glm::max(glm::abs(region.min), glm::abs(region.max));
+  if (std::max({far.x, far.y, far.z}) / h > 1e9) {
+    log::warn("polygonize: field too far from the origin for its cell size; nothing meshed");
+    return std::nullopt;
+  }
+  lat.h = h;
+  return lat;
+}
+
+}  // namespace
+
+float default_cell_size(const Field& field) {
+  const glm::vec3 ext = field.bounds().size();
+  const float longest = std::max({ext.x, ext.y, ext.z});
+  return std::max(field.min_radius() / 3.0f, longest / 256.0f);
+}
+
+std::optional<TriMesh> polygonize(const Field& field, const PolygonizeSettings& settings) {
+  if (settings.job.cancelled()) return std::nullopt;
+  const auto lat = make_lattice(field, settings, settings.cell_size);
+  if (!lat) return TriMesh{};
+  const std::vector<BlockCoord> blocks = candidate_blocks(field, *lat);
+  std::vector<BlockMesh> meshes(blocks.size());
+  std::vector<std::size_t> todo(blocks.size());
+  std::vector<BlockMesh*> out(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    todo[i] = i;
+    out[i] = &meshes[i];
+  }
+  if (!mesh_blocks(field, *lat, blocks, todo, out, settings)) return std::nullopt;
+  std::vector<const BlockMesh*> ordered(meshes.size());
+  for (std::size_t i = 0; i < meshes.size(); ++i) ordered[i] = &meshes[i];
+  return assemble(ordered);
+}
+
+IncrementalPolygonizer::IncrementalPolygonizer(PolygonizeSettings settings)
+    : m_settings(std::move(settings)), m_cell_size(m_settings.cell_size) {}
+IncrementalPolygonizer::~IncrementalPolygonizer() = default;
+IncrementalPolygonizer::IncrementalPolygonizer(IncrementalPolygonizer&&) noexcept = default;
+IncrementalPolygonizer& IncrementalPolygonizer::operator=(IncrementalPolygonizer&&) noexcept = default;
+
+void IncrementalPolygonizer::reset() {
+  m_cache.clear();
+  m_cell_size = m_settings.cell_size;
+  m_last_meshed = 0;
+}
+
+std::optional<TriMesh> IncrementalPolygonizer::update(const Field& field, std::span<const AABB> dirty) {
+  if (m_settings.job.cancelled()) return std::nullopt;
+  m_last_meshed = 0;
+  if (!field.has_positive()) {
+    m_cache.clear();
+    return TriMesh{};
+  }
+  if (!(m_cell_size > 0.0f)) m_cell_size = default_cell_size(field);
+  const auto lat = make_lattice(field, m_settings, m_cell_size);
+  if (!lat) {
+    m_cache.clear();
+    return TriMesh{};
+  }
+  // The lattice may have been coarsened: a different h invalidates every cached block.
+  if (float(lat->h) != m_cell_size) {
+    m_cache.clear();
+    m_cell_size = float(lat->h);
+  }
+  const std::vector<BlockCoord> blocks = candidate_blocks(field, *lat);
+  std::map<BlockCoord, BlockMesh> cache;
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const AABB box = block_box(*lat, blocks[i]).expanded(float(lat->h) * 1e-3f);
+    auto it = m_cache.find(blocks[i]);
+    bool reuse = it != m_cache.end();
+    for (const AABB& d : dirty)
+      if (reuse && d.overlaps(box)) reuse = false;
+    if (reuse) {
+      cache.emplace(blocks[i], std::move(it->second));
+    } else {
+      cache.emplace(blocks[i], BlockMesh{});
+      todo.push_back(i);
+    }
+  }
+  std::vector<BlockMesh*> out;
+  out.reserve(todo.size());
+  for (std::size_t i : todo) out.push_back(&cache[blocks[i]]);
+  if (!mesh_blocks(field, *lat, blocks, todo, out, m_settings)) {
+    // The half-done blocks must not be reused: drop them, keep the clean ones.
+    for (std::size_t i : todo) cache.erase(blocks[i]);
+    m_cache = std::move(cache);
+    return std::nullopt;
+  }
+  m_last_meshed = todo.size();
+  m_cache = std::move(cache);
+  std::vector<const BlockMesh*> ordered;
+  ordered.reserve(m_cache.size());
+  for (const auto& [coord, mesh] : m_cache) ordered.push_back(&mesh);
+  return assemble(ordered);
+}
+
+}  // namespace bs

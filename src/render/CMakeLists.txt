@@ -1,0 +1,29 @@
+# The GLES 3.0 renderer: the only module that calls GL (with platform for contexts).
+# The GLSL files of shaders/ are built into the library (no data dir needed); editing
+# a shader regenerates the embedded source and rebuilds.
+set(BS_SHADER_FILES
+  include/noise.glsl
+  include/pixel_space.glsl
+  fullscreen.vert
+  paper.frag
+  blit.frag
+  ink.vert
+  ink.frag
+  ui_rect.vert
+  ui_rect.frag
+)
+bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
+  ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
+
+add_library(bs_render
+  shader_source.cpp
+  gl_program.cpp
+  ink_batch.cpp
+  renderer.cpp
+  offscreen_target.cpp
+  png_io.cpp
+  ${BS_SHADERS_EMBEDDED}
+)
+target_link_libraries(bs_render
+  PUBLIC bs_core bs_sketch bs_ui PkgConfig::GLES
+  PRIVATE PkgConfig::STB)

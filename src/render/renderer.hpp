@@ -1,0 +1,104 @@
+#pragma once
+// The kiosk's 2D layer: paper, ink, UI, drawn into the currently bound framebuffer.
+//
+// Per frame cost is kept independent of the amount of ink, because llvmpipe pays per
+// triangle: the paper is a texture rendered once per (size, seed); finished ink lives
+// in one GPU buffer pair updated by tail (render/ink_batch.hpp) and is baked into a
+// "sheet" texture (paper + finished ink): an appended stroke is drawn onto the sheet
+// once, any other change (undo, clear, resize, new seed) re-bakes it from the paper and
+// the buffers. Each frame copies the sheet (a framebuffer blit, a memcpy on llvmpipe),
+// then draws the live strokes (re-tessellated and streamed every frame) and the UI
+// (re-uploaded when the draw list's revision changes). Straight-alpha blending, no
+// depth test; baking draws exactly what drawing directly would, pixel for pixel. Every GL object is created in init() or lazily in draw(), and freed in
+// the destructor: call all three on the render thread, with the context current.
+// GLES 3.0 only (runs under MESA_GLES_VERSION_OVERRIDE=3.0).
+#include <cstdint>
+#include <expected>
+#include <span>
+#include <string>
+
+#include <GLES3/gl3.h>
+#include <glm/vec2.hpp>
+
+#include "render/gl_program.hpp"
+#include "render/ink_batch.hpp"
+#include "sketch/stroke.hpp"
+#include "ui/draw_list.hpp"
+
+namespace bs {
+
+struct FrameInput {
+  glm::ivec2 size{0};                    // framebuffer size in px
+  std::span<const Stroke> ink;           // finished strokes, in drawing order
+  std::span<const Stroke> live_ink;      // strokes being drawn now
+  const ui::DrawList* ui = nullptr;      // drawn on top; null: no UI
+  std::uint32_t paper_seed = 1;
+};
+
+struct RenderStats {
+  std::size_t ink_vertices = 0, ink_triangles = 0;
+  std::size_t live_vertices = 0;
+  std::size_t strokes_tessellated = 0;  // finished strokes re-tessellated this frame
+  bool paper_rendered = false;          // the paper texture was (re)made this frame
+  bool sheet_rebaked = false;           // paper + all finished ink re-drawn into the sheet
+  std::size_t triangles_baked = 0;      // finished-ink triangles drawn into the sheet this frame
+};
+
+class Renderer {
+public:
+  Renderer() = default;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+  ~Renderer();
+
+  // Compiles the shaders and creates the buffers. Needs a current GLES 3.0 context.
+  std::expected<void, std::string> init();
+  void draw(const FrameInput& in);
+  const RenderStats& stats() const { return m_stats; }
+
+private:
+  struct MeshBuffers {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    std::size_t vertex_capacity = 0, index_capacity = 0;
+    std::size_t index_count = 0;
+  };
+  void create_mesh_buffers(MeshBuffers& m);
+  void destroy_mesh_buffers(MeshBuffers& m);
+  // Uploads [vertex_from, end) and [index_from, end), growing the buffers when needed.
+  void upload(MeshBuffers& m, const InkMesh& mesh, std::size_t vertex_from, std::size_t index_from);
+  // Draws indices [first, end) of the mesh.
+  void draw_mesh(const MeshBuffers& m, glm::vec2 view, std::size_t first = 0);
+  void ensure_paper(glm::ivec2 size, std::uint32_t seed, GLint target_fbo);
+  void ensure_sheet(glm::ivec2 size);
+  // Copies a colour texture (with its framebuffer) of the view's size onto the target.
+  void copy_to(GLuint src_fbo, GLuint src_tex, GLint target_fbo);
+  void sync_ui(const ui::DrawList& list);
+
+  bool m_ready = false;
+  GlProgram m_paper, m_blit, m_ink, m_rect;
+  GLint m_ink_view = -1, m_ink_margin = -1, m_rect_view = -1, m_paper_size = -1, m_paper_seed = -1,
+        m_blit_texture = -1;
+  GLuint m_empty_vao = 0;
+  bool m_blit_ok = true;
+
+  GLuint m_paper_tex = 0, m_paper_fbo = 0;
+  glm::ivec2 m_paper_size_px{0};
+  std::uint32_t m_paper_seed_value = 0;
+  GLuint m_sheet_tex = 0, m_sheet_fbo = 0;
+  glm::ivec2 m_sheet_size_px{0};
+  bool m_sheet_valid = false;
+  std::size_t m_sheet_indices = 0;  // finished-ink indices already baked into the sheet
+
+  InkBatch m_batch;
+  MeshBuffers m_ink_buf, m_live_buf, m_ui_line_buf;
+  InkMesh m_scratch;
+
+  GLuint m_rect_vao = 0, m_rect_vbo = 0;
+  std::size_t m_rect_capacity = 0, m_rect_count = 0;
+  const ui::DrawList* m_ui_list = nullptr;
+  std::uint64_t m_ui_revision = ~std::uint64_t(0);
+
+  RenderStats m_stats;
+};
+
+}  // namespace bs

@@ -1,0 +1,267 @@
+#include "render/shape_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "scene/camera.hpp"
+#include "sketch/stroke_ribbon.hpp"
+
+namespace bs {
+namespace {
+
+bool finite(const glm::mat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Area-weighted vertex normals (the cross product's length is twice the area), for meshes
+// handed over without normals. Degenerate neighbourhoods get +Z rather than NaN.
+std::vector<glm::vec3> area_weighted_normals(const TriMesh& mesh) {
+  std::vector<glm::vec3> n(mesh.positions.size(), glm::vec3(0.0f));
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+    const glm::vec3 f = glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
+    if (!finite(f)) continue;
+    n[a] += f;
+    n[b] += f;
+    n[c] += f;
+  }
+  for (glm::vec3& v : n) {
+    const float l = glm::length(v);
+    v = l > 0.0f && std::isfinite(l) ? v / l : glm::vec3(0, 0, 1);
+  }
+  return n;
+}
+
+struct Layer {
+  float key;
+  std::uint32_t id;
+  int pass;  // 0 back faces, 1 front faces
+  const ShapeDraw* shape;
+  const void* gpu;
+};
+
+}  // namespace
+
+ShapePass::~ShapePass() {
+  for (auto& [id, g] : m_meshes) destroy(g);
+}
+
+std::expected<void, std::string> ShapePass::init() {
+  if (m_ready) return {};
+  auto p = GlProgram::build("shape.vert", "shape.frag");
+  if (!p) return std::unexpected(p.error());
+  m_program = std::move(*p);
+  m_u_model_view = m_program.uniform("u_model_view");
+  m_u_projection = m_program.uniform("u_projection");
+  m_u_normal = m_program.uniform("u_normal_matrix");
+  m_u_noise_frequency = m_program.uniform("u_noise_frequency");
+  m_u_seed = m_program.uniform("u_seed");
+  m_u_color = m_program.uniform("u_color");
+  m_u_ink = m_program.uniform("u_ink");
+  m_u_outline = m_program.uniform("u_outline_px");
+  m_u_paper = m_program.uniform("u_paper");
+  m_u_paper_inv = m_program.uniform("u_paper_inv_base");
+  m_ready = true;
+  return {};
+}
+
+void ShapePass::reset_frame_stats() {
+  m_stats = ShapePassStats{};
+  m_stats.resident = m_meshes.size();
+}
+
+void ShapePass::destroy(GpuMesh& g) {
+  if (g.vbo) glDeleteBuffers(1, &g.vbo);
+  if (g.ibo) glDeleteBuffers(1, &g.ibo);
+  if (g.vao) glDeleteVertexArrays(1, &g.vao);
+  g.vao = g.vbo = g.ibo = 0;
+}
+
+void ShapePass::upload(GpuMesh& g, const TriMesh& mesh) {
+  const std::size_t nv = mesh.positions.size();
+  const std::size_t ni = mesh.indices.size() - mesh.indices.size() % 3;
+  g.valid = false;
+  g.index_count = 0;
+  ++m_stats.uploads;
+  if (ni == 0 || nv == 0 || ni > std::size_t(std::numeric_limits<GLsizei>::max())) return;
+  for (std::size_t i = 0; i < ni; ++i)
+    if (mesh.indices[i] >= nv) return;  // refused: would read past the vertex buffer
+
+  std::vector<glm::vec3> computed;
+  const std::vector<glm::vec3>* normals = &mesh.normals;
+  if (mesh.normals.size() != nv) {
+    computed = area_weighted_normals(mesh);
+    normals = &computed;
+  }
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  m_scratch.resize(nv * 6);
+  for (std::size_t i = 0; i < nv; ++i) {
+    const glm::vec3 p = mesh.positions[i], n = (*normals)[i];
+    if (finite(p)) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    float* v = &m_scratch[i * 6];
+    v[0] = p.x, v[1] = p.y, v[2] = p.z, v[3] = n.x, v[4] = n.y, v[5] = n.z;
+  }
+  if (!(lo.x <= hi.x)) return;  // no finite vertex
+  g.center = 0.5f * (lo + hi);
+  g.radius = 0.5f * glm::length(hi - lo);
+
+  if (!g.vao) {
+    glGenVertexArrays(1, &g.vao);
+    glGenBuffers(1, &g.vbo);
+    glGenBuffers(1, &g.ibo);
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);  // recorded in the VAO
+  } else {
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  }
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m_scratch.size() * sizeof(float)), m_scratch.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(ni * sizeof(std::uint32_t)), mesh.indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  g.index_count = ni;
+  g.valid = true;
+  // A big mesh's staging copy is not kept between uploads.
+  if (m_scratch.capacity() > (std::size_t(1) << 20)) std::vector<float>().swap(m_scratch);
+}
+
+void ShapePass::sync(std::span<const ShapeDraw> shapes) {
+  ++m_frame;
+  for (const ShapeDraw& s : shapes) {
+    if (!s.mesh || s.mesh->empty()) continue;
+    auto [it, inserted] = m_meshes.try_emplace(s.id);
+    GpuMesh& g = it->second;
+    if (!inserted && g.frame == m_frame) {
+      ++m_stats.duplicates;
+      continue;
+    }
+    g.frame = m_frame;
+    if (inserted || g.revision != s.mesh_revision) {
+      upload(g, *s.mesh);
+      g.revision = s.mesh_revision;
+    }
+    if (!g.valid) ++m_stats.rejected;
+  }
+  for (auto it = m_meshes.begin(); it != m_meshes.end();) {
+    if (it->second.frame != m_frame) {
+      destroy(it->second);
+      it = m_meshes.erase(it);
+      ++m_stats.freed;
+    } else {
+      ++it;
+    }
+  }
+  m_stats.resident = m_meshes.size();
+}
+
+void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, GLuint paper_tex,
+                     glm::vec3 paper_base) {
+  if (!m_ready) return;
+  const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
+  const glm::vec3 eye = camera.eye();
+  if (!finite(view) || !finite(proj) || !finite(eye)) return;
+
+  std::vector<Layer> opaque, layers;
+  for (const ShapeDraw& s : shapes) {
+    if (!s.mesh || s.mesh->empty()) continue;
+    auto it = m_meshes.find(s.id);
+    if (it == m_meshes.end() || it->second.frame != m_frame) continue;
+    GpuMesh& g = it->second;
+    if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
+    g.drawn = m_frame;
+    if (!g.valid) continue;
+    if (!finite(s.model) || !std::isfinite(s.color.a)) continue;
+    const glm::vec3 c = glm::vec3(s.model * glm::vec4(g.center, 1.0f));
+    const glm::mat3 m3(s.model);
+    const float scale = std::max({glm::length(m3[0]), glm::length(m3[1]), glm::length(m3[2])});
+    const float r = g.radius * scale;
+    const float dist = glm::length(c - eye);
+    if (s.color.a >= 0.999f) {
+      opaque.push_back({dist - r, s.id, 1, &s, &g});
+    } else if (s.color.a > 0.0f) {
+      layers.push_back({dist + r, s.id, 0, &s, &g});
+      layers.push_back({dist - r, s.id, 1, &s, &g});
+    }
+  }
+  std::sort(opaque.begin(), opaque.end(), [](const Layer& a, const Layer& b) {
+    return a.key != b.key ? a.key < b.key : a.id < b.id;
+  });
+  std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) {
+    if (a.key != b.key) return a.key > b.key;
+    if (a.id != b.id) return a.id < b.id;
+    return a.pass < b.pass;
+  });
+  if (opaque.empty() && layers.empty()) return;
+
+  glUseProgram(m_program.id());
+  glUniformMatrix4fv(m_u_projection, 1, GL_FALSE, &proj[0][0]);
+  glUniform1f(m_u_noise_frequency, look.noise_frequency);
+  glUniform1ui(m_u_seed, look.noise_seed);
+  glUniform3f(m_u_ink, look.ink.r, look.ink.g, look.ink.b);
+  glUniform3f(m_u_paper_inv, 1.0f / std::max(paper_base.r, 1e-3f), 1.0f / std::max(paper_base.g, 1e-3f),
+              1.0f / std::max(paper_base.b, 1e-3f));
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, paper_tex);
+  glUniform1i(m_u_paper, 0);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  const void* last_uniforms = nullptr;
+  auto draw_layer = [&](const Layer& l) {
+    const ShapeDraw& s = *l.shape;
+    const GpuMesh& g = *static_cast<const GpuMesh*>(l.gpu);
+    if (last_uniforms != &s) {
+      last_uniforms = &s;
+      const glm::mat4 mv = view * s.model;
+      const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(mv)));
+      glUniformMatrix4fv(m_u_model_view, 1, GL_FALSE, &mv[0][0]);
+      glUniformMatrix3fv(m_u_normal, 1, GL_FALSE, &nm[0][0]);
+      glm::vec4 c = glm::clamp(s.color, glm::vec4(0.0f), glm::vec4(1.0f));
+      if (s.highlighted) c = glm::vec4(glm::mix(glm::vec3(c), glm::vec3(1.0f), look.highlight_lift), c.a);
+      const glm::vec4 d = linear_to_srgb(c);
+      glUniform4f(m_u_color, d.r, d.g, d.b, c.a);
+      glUniform1f(m_u_outline, s.highlighted ? look.highlight_outline_px : look.outline_px);
+    }
+    glCullFace(l.pass == 0 ? GL_FRONT : GL_BACK);
+    glBindVertexArray(g.vao);
+    glDrawElements(GL_TRIANGLES, GLsizei(g.index_count), GL_UNSIGNED_INT, nullptr);
+    ++m_stats.layers;
+    if (l.pass == 1) {
+      ++m_stats.shapes_drawn;
+      m_stats.triangles += g.index_count / 3;
+    }
+  };
+  glDepthMask(GL_TRUE);
+  for (const Layer& l : opaque) draw_layer(l);
+  glDepthMask(GL_FALSE);
+  for (const Layer& l : layers) draw_layer(l);
+
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+}
+
+}  // namespace bs

@@ -1,0 +1,121 @@
+#pragma once
+// The 3D pass: implicit shapes (TriMesh, world units, CCW outward) in the illustration
+// material of shaders/shape.frag (Phong x value noise, pen-and-ink contour), partly
+// transparent, nested shapes visible through their containers.
+//
+// GPU meshes are cached by shape id and uploaded only when (id, mesh_revision) is new;
+// buffers of ids absent from a frame's list are freed in that frame. A mesh whose indices
+// point past its vertices is refused (not drawn, counted in ShapePassStats::rejected);
+// missing or mismatched normals are recomputed (area-weighted) at upload; non-finite
+// positions are left to the clipper and ignored by the bounds.
+//
+// Order (per frame): opaque shapes first, front faces only, depth written, front to back
+// (cheap early depth rejection on llvmpipe). Then the transparent ones, depth tested but
+// not written, as 2 layers each: back faces and front faces (culling). Layers are sorted
+// back to front by an interval key on the shape's bounding sphere of radius r at eye
+// distance c: back layer c + r, front layer c - r. For a shape apart from the others this
+// is "back faces, then front faces" in centre order; for a cell inside a vessel it puts the
+// vessel's back wall first and its front wall last, so the cell is seen THROUGH the
+// container's front wall and in front of its back wall (a plain per-shape centre sort
+// draws one of them wrongly on top). Ties break by id, then layer: deterministic.
+//
+// Cost model (llvmpipe, DESIGN §2): a transparent shape costs two culled passes over its
+// triangles and at most two blended layers of fragments; no full-screen pass is added.
+// All GL objects are created and freed on the render thread with the context current.
+#include <cstddef>
+#include <cstdint>
+#include <expected>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <GLES3/gl3.h>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "mesh/tri_mesh.hpp"
+#include "render/gl_program.hpp"
+
+namespace bs {
+
+struct Camera;
+
+// One shape of the frame, as the app hands it over. ids must be unique within a frame
+// (a repeated id is drawn once, the first entry, and counted in ShapePassStats::duplicates).
+struct ShapeDraw {
+  std::uint32_t id = 0;
+  std::uint64_t mesh_revision = 0;  // bump whenever *mesh changes
+  const TriMesh* mesh = nullptr;    // null or empty: not drawn (its buffers are freed)
+  glm::vec4 color{0.8f, 0.8f, 0.8f, 0.6f};  // linear RGB + opacity (>= 0.999: opaque)
+  bool highlighted = false;                 // selected / under the pen: thicker contour, lifted colour
+  glm::mat4 model{1.0f};  // object (mesh) units to world; animation moves shapes without re-upload
+};
+
+struct ShapePassStats {
+  std::size_t shapes_drawn = 0;
+  std::size_t triangles = 0;      // triangles of the shapes drawn (each shape once)
+  std::size_t layers = 0;         // draw calls (a transparent shape is 2)
+  std::size_t uploads = 0;        // meshes uploaded this frame
+  std::size_t freed = 0;          // meshes whose buffers were freed this frame
+  std::size_t resident = 0;       // meshes held on the GPU after this frame
+  std::size_t rejected = 0;       // shapes refused (bad indices)
+  std::size_t duplicates = 0;     // repeated ids skipped
+};
+
+// Per-shape material constants, documented at their use in shaders/shape.frag.
+struct ShapeLook {
+  float outline_px = 1.6f;             // contour band width
+  float highlight_outline_px = 3.0f;
+  float highlight_lift = 0.2f;         // mix toward white of a highlighted shape's colour
+  float noise_frequency = 0.55f;       // mottling lattice cells per object unit (um)
+  std::uint32_t noise_seed = 1;
+  glm::vec3 ink{0.07f, 0.065f, 0.06f};  // display-encoded contour colour
+};
+
+class ShapePass {
+public:
+  ShapePass() = default;
+  ShapePass(const ShapePass&) = delete;
+  ShapePass& operator=(const ShapePass&) = delete;
+  ~ShapePass();
+
+  std::expected<void, std::string> init();
+  // Uploads new/changed meshes and frees the buffers of shapes no longer listed. Cheap
+  // when nothing changed (a map walk).
+  void sync(std::span<const ShapeDraw> shapes);
+  // Draws the synced shapes into the bound framebuffer (viewport already set), which must
+  // have a depth buffer cleared by the caller. paper_tex: the sheet's paper (same size as
+  // the viewport), paper_base: its base colour (display-encoded).
+  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, GLuint paper_tex, glm::vec3 paper_base);
+
+  const ShapePassStats& stats() const { return m_stats; }
+  void reset_frame_stats();
+  ShapeLook look;
+
+private:
+  struct GpuMesh {
+    GLuint vao = 0, vbo = 0, ibo = 0;
+    std::uint64_t revision = 0;
+    std::size_t index_count = 0;
+    glm::vec3 center{0.0f};  // bounding sphere, object units
+    float radius = 0.0f;
+    bool valid = false;  // false: refused (bad indices), nothing to draw
+    std::uint64_t frame = 0;  // last frame listed (sync)
+    std::uint64_t drawn = 0;  // last frame drawn (draw)
+  };
+  void upload(GpuMesh& g, const TriMesh& mesh);
+  void destroy(GpuMesh& g);
+
+  bool m_ready = false;
+  GlProgram m_program;
+  GLint m_u_model_view = -1, m_u_projection = -1, m_u_normal = -1, m_u_noise_frequency = -1, m_u_seed = -1,
+        m_u_color = -1, m_u_ink = -1, m_u_outline = -1, m_u_paper = -1, m_u_paper_inv = -1;
+  std::map<std::uint32_t, GpuMesh> m_meshes;
+  std::uint64_t m_frame = 0;
+  std::vector<float> m_scratch;
+  ShapePassStats m_stats;
+};
+
+}  // namespace bs

@@ -1,0 +1,492 @@
+#include "input/trace.hpp"
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "input/number_text.hpp"
+
+namespace bs {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kTraces = fs::path(BIOSKETCH_TEST_DATA) / "traces";
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Message of a trace that must be refused.
+std::string refusal(std::string_view text) {
+  auto t = parse_trace(text, "t.json");
+  if (t) return "(accepted)";
+  return t.error().message();
+}
+
+std::string with_events(std::string_view events) {
+  return std::string(R"({"version":1,"view":[1280,800],"events":[)") + std::string(events) + "]}";
+}
+
+class TempDir {
+public:
+  TempDir() {
+    m_path = fs::temp_directory_path() /
+             ("bs_input_test_" + std::to_string(::getpid()) + "_" + std::to_string(s_count++));
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~TempDir() { fs::remove_all(m_path); }
+  const fs::path& path() const { return m_path; }
+
+private:
+  fs::path m_path;
+  static inline int s_count = 0;
+};
+
+bool same(const InputEvent& a, const InputEvent& b) {
+  if (a.index() != b.index()) return false;
+  if (const auto* p = std::get_if<PointerEvent>(&a)) {
+    const auto& q = std::get<PointerEvent>(b);
+    // Bit patterns, not tolerances: a trace must round-trip exactly.
+    return p->id == q.id && p->source == q.source && p->phase == q.phase &&
+           std::memcmp(&p->pos, &q.pos, sizeof p->pos) == 0 &&
+           std::memcmp(&p->pressure, &q.pressure, sizeof(float)) == 0 &&
+           std::memcmp(&p->time, &q.time, sizeof(double)) == 0 &&
+           std::memcmp(&p->tilt, &q.tilt, sizeof p->tilt) == 0 && p->eraser == q.eraser &&
+           std::memcmp(&p->size, &q.size, sizeof(float)) == 0;
+  }
+  const auto& x = std::get<ActionEvent>(a);
+  const auto& y = std::get<ActionEvent>(b);
+  return x.name == y.name && x.value == y.value &&
+         std::memcmp(&x.time, &y.time, sizeof(double)) == 0;
+}
+
+void expect_same(const Trace& a, const Trace& b) {
+  EXPECT_EQ(a.version, b.version);
+  EXPECT_EQ(a.view, b.view);
+  EXPECT_EQ(a.seed, b.seed);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i)
+    EXPECT_TRUE(same(a.events[i], b.events[i])) << "event " << i;
+}
+
+TEST(Trace, ParsesTheGoodLine) {
+  auto t = load_trace(kTraces / "good_line.json");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->version, 1);
+  EXPECT_EQ(t->view, glm::ivec2(1280, 800));
+  EXPECT_EQ(t->seed, 1u);
+  ASSERT_EQ(t->events.size(), 61u);
+  const auto& first = std::get<PointerEvent>(t->events.front());
+  const auto& last = std::get<PointerEvent>(t->events.back());
+  EXPECT_EQ(first.phase, PointerPhase::down);
+  EXPECT_EQ(last.phase, PointerPhase::up);
+  EXPECT_EQ(first.source, PointerSource::pen);
+  EXPECT_EQ(first.id, 0);
+  // A diagonal through the middle of the view, about one second, pressure rising then falling.
+  EXPECT_FLOAT_EQ(first.pos.x, 0.25f);
+  EXPECT_FLOAT_EQ(last.pos.y, 0.75f);
+  EXPECT_DOUBLE_EQ(last.time, 1.0);
+  float max_p = 0.0f;
+  for (const auto& e : t->events) {
+    const auto& p = std::get<PointerEvent>(e);
+    EXPECT_FLOAT_EQ(p.pos.x, p.pos.y);
+    max_p = std::max(max_p, p.pressure);
+  }
+  EXPECT_GT(max_p, first.pressure + 0.5f);
+}
+
+TEST(Trace, ParsesEveryField) {
+  auto t = load_trace(kTraces / "good_all_fields.json");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->view, glm::ivec2(1920, 1080));
+  EXPECT_EQ(t->seed, 18446744073709551615ull);
+  ASSERT_EQ(t->events.size(), 21u);
+  const auto& scenario = std::get<ActionEvent>(t->events[0]);
+  EXPECT_EQ(scenario.name, "kiosk.scenario");
+  EXPECT_EQ(scenario.value, "infection");
+  const auto& hover = std::get<PointerEvent>(t->events[2]);
+  EXPECT_EQ(hover.phase, PointerPhase::move);  // "hover": a move with the pen up
+  EXPECT_EQ(hover.id, 1);
+  EXPECT_EQ(hover.pressure, 0.0f);
+  EXPECT_EQ(hover.tilt, glm::vec2(10.5f, -20.0f));
+  const auto& touch = std::get<PointerEvent>(t->events[4]);
+  EXPECT_EQ(touch.source, PointerSource::touch);
+  EXPECT_EQ(touch.id, 1048577);
+  EXPECT_FLOAT_EQ(touch.size, 0.01f);
+  EXPECT_EQ(touch.pressure, 1.0f);  // default
+  EXPECT_EQ(std::get<PointerEvent>(t->events[8]).phase, PointerPhase::cancel);
+  EXPECT_TRUE(std::get<PointerEvent>(t->events[9]).eraser);
+  EXPECT_EQ(std::get<PointerEvent>(t->events[11]).source, PointerSource::mouse);
+  EXPECT_EQ(std::get<ActionEvent>(t->events[15]).value, "1.5");
+  EXPECT_EQ(std::get<ActionEvent>(t->events[16]).value, "2");
+  EXPECT_EQ(std::get<ActionEvent>(t->events[17]).value, "0.125 -0.5");
+  EXPECT_EQ(std::get<ActionEvent>(t->events[19]).value, "");
+  EXPECT_EQ(std::get<ActionEvent>(t->events[20]).value, "/tmp/sc\xc3\xa8ne.gltf");
+}
+
+// The example in docs/trace-format.md must stay a valid trace.
+TEST(Trace, DocumentationExampleParses) {
+  const std::string doc = read_text(fs::path(BIOSKETCH_DOCS) / "trace-format.md");
+  const std::size_t start = doc.find("```json\n");
+  ASSERT_NE(start, std::string::npos);
+  const std::size_t end = doc.find("```", start + 8);
+  ASSERT_NE(end, std::string::npos);
+  auto t = parse_trace(std::string_view(doc).substr(start + 8, end - start - 8), "trace-format.md");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->seed, 42u);
+  EXPECT_EQ(t->events.size(), 10u);
+}
+
+TEST(Trace, SeedIsOptional) {
+  auto t = parse_trace(with_events(""), "t.json");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->seed, 0u);
+  EXPECT_TRUE(t->events.empty());
+}
+
+// The fixtures also drive the app's exit-status-2 tests; each must fail for its reason.
+TEST(Trace, BadFixturesGiveTheirMessages) {
+  const std::map<std::string, std::string> expected = {
+      {"bad_malformed.json",
+       "bad_malformed.json: malformed JSON at line 3, column 1 (byte 95): syntax error while "
+       "parsing array - unexpected '{'; expected ']'"},
+      {"bad_version.json",
+       "bad_version.json: field \"version\": version 2 is not supported (this build reads version 1)"},
+      {"bad_nan.json", "bad_nan.json: event 0: field \"x\": expected a number, got string \"NaN\""},
+      {"bad_huge_number.json",
+       "bad_huge_number.json: event 1: field \"p\": the number 1e999 is too large for a double"},
+      {"bad_x_range.json", "bad_x_range.json: event 3: field \"x\": 1.7 is outside [0,1]"},
+      {"bad_time_backwards.json",
+       "bad_time_backwards.json: event 2: field \"t\": 1.2 is earlier than the previous event's 1.5"},
+      {"bad_unknown_type.json",
+       "bad_unknown_type.json: event 0: field \"type\": \"stylus\" is not one of pen|touch|mouse|action"},
+      {"bad_unknown_action.json",
+       "bad_unknown_action.json: event 1: field \"name\": \"tool.hammer\" is not a known action "
+       "(docs/actions.md)"},
+      {"bad_missing_field.json", "bad_missing_field.json: event 0: field \"y\": missing"},
+      {"bad_move_without_down.json",
+       "bad_move_without_down.json: event 2: field \"phase\": \"move\" for id 1, which is not down"},
+      {"bad_unknown_phase.json",
+       "bad_unknown_phase.json: event 0: field \"phase\": \"press\" is not one of "
+       "down|move|hover|up|cancel"},
+      {"bad_action_value.json",
+       "bad_action_value.json: event 0: field \"value\": expected a number, got string \"soon\""},
+      {"bad_missing_value.json",
+       "bad_missing_value.json: event 0: field \"value\": missing; camera.preset needs one of "
+       "front|top|side"},
+      {"bad_view.json", "bad_view.json: field \"view\": 0 is outside [1,16384]"},
+      {"bad_negative_time.json", "bad_negative_time.json: event 0: field \"t\": -0.5 is negative"},
+      {"bad_not_json_object.json", "bad_not_json_object.json: expected a JSON object, got an array"},
+  };
+  std::set<std::string> on_disk;
+  for (const auto& entry : fs::directory_iterator(kTraces)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("bad_", 0) == 0 && entry.path().extension() == ".json") on_disk.insert(name);
+  }
+  for (const std::string& name : on_disk) {
+    ASSERT_TRUE(expected.count(name)) << name << " has no expected message in this test";
+    auto t = load_trace(kTraces / name);
+    ASSERT_FALSE(t) << name << " was accepted";
+    EXPECT_EQ(t.error().message(), expected.at(name));
+    EXPECT_EQ(t.error().file, name);
+  }
+  EXPECT_EQ(on_disk.size(), expected.size());
+}
+
+TEST(Trace, ErrorFieldsAreStructured) {
+  auto t = load_trace(kTraces / "bad_x_range.json");
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().event_index, 3);
+  EXPECT_EQ(t.error().field, "x");
+  EXPECT_EQ(t.error().reason, "1.7 is outside [0,1]");
+  auto v = load_trace(kTraces / "bad_version.json");
+  ASSERT_FALSE(v);
+  EXPECT_EQ(v.error().event_index, -1);
+}
+
+TEST(Trace, RefusesTopLevelProblems) {
+  EXPECT_EQ(refusal(""), "t.json: malformed JSON at line 1, column 1 (byte 1): syntax error while "
+                         "parsing value - unexpected end of input; expected '[', '{', or a literal");
+  EXPECT_EQ(refusal(R"({"view":[1,1],"events":[]})"), "t.json: field \"version\": missing");
+  EXPECT_EQ(refusal(R"({"version":"1","view":[1,1],"events":[]})"),
+            "t.json: field \"version\": expected an integer, got string \"1\"");
+  EXPECT_EQ(refusal(R"({"version":1.0,"view":[1,1],"events":[]})"),
+            "t.json: field \"version\": expected an integer, got number 1");
+  EXPECT_EQ(refusal(R"({"version":1,"events":[]})"), "t.json: field \"view\": missing");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280],"events":[]})"),
+            "t.json: field \"view\": expected [width,height] in pixels, got an array");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800.5],"events":[]})"),
+            "t.json: field \"view\": expected an integer, got number 800.5");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,-800],"events":[]})"),
+            "t.json: field \"view\": -800 is outside [1,16384]");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"seed":-3,"events":[]})"),
+            "t.json: field \"seed\": -3 is negative");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"seed":1.5,"events":[]})"),
+            "t.json: field \"seed\": expected an unsigned integer, got number 1.5");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800]})"), "t.json: field \"events\": missing");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"events":{}})"),
+            "t.json: field \"events\": expected an array, got an object");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"events":[],"colour":3})"),
+            "t.json: field \"colour\": unknown field (a trace has version, view, seed, events)");
+  EXPECT_EQ(refusal(R"({"version":1,"version":1,"view":[1280,800],"events":[]})"),
+            "t.json: field \"version\": appears twice");
+  // The version is reported before event problems: a newer file fails for the right reason.
+  EXPECT_EQ(refusal(R"({"events":[{"t":0,"type":"hologram"}],"version":3,"view":[1,1]})"),
+            "t.json: field \"version\": version 3 is not supported (this build reads version 1)");
+}
+
+TEST(Trace, RefusesBadEvents) {
+  const std::string down = R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5},)";
+  EXPECT_EQ(refusal(with_events("3")), "t.json: event 0: expected an object, got number 3");
+  EXPECT_EQ(refusal(with_events("[]")), "t.json: event 0: expected an object, got an array");
+  EXPECT_EQ(refusal(with_events(R"({"type":"pen"})")), "t.json: event 0: field \"t\": missing");
+  EXPECT_EQ(refusal(with_events(R"({"t":"0","type":"pen"})")),
+            "t.json: event 0: field \"t\": expected a number, got string \"0\"");
+  EXPECT_EQ(refusal(with_events(R"({"t":0})")), "t.json: event 0: field \"type\": missing");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"pressure":1})")),
+            "t.json: event 0: field \"pressure\": unknown field for a pointer event");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"x":0.6,"y":0.5})")),
+            "t.json: event 0: field \"x\": appears twice");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":-0.01})")),
+            "t.json: event 0: field \"y\": -0.01 is outside [0,1]");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"p":1.5})")),
+            "t.json: event 0: field \"p\": 1.5 is outside [0,1]");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"p":null})")),
+            "t.json: event 0: field \"p\": expected a number, got null");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":-1e400,"y":0.5})")),
+            "t.json: event 0: field \"x\": the number -1e400 is too large for a double");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":-1})")),
+            "t.json: event 0: field \"id\": -1 is outside [0,2147483647]");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":2.5})")),
+            "t.json: event 0: field \"id\": expected an integer, got number 2.5");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":4294967296})")),
+            "t.json: event 0: field \"id\": 4294967296 is outside [0,2147483647]");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[1]})")),
+            "t.json: event 0: field \"tilt\": expected an array of two numbers [tx,ty], got an array");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[0,95]})")),
+            "t.json: event 0: field \"tilt\": 95 is outside [-90,90]");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"tilt":[1,2]})")),
+            "t.json: event 0: field \"tilt\": only a pen has a tilt");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"eraser":true})")),
+            "t.json: event 0: field \"eraser\": only a pen has an eraser");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"eraser":1})")),
+            "t.json: event 0: field \"eraser\": expected true or false, got number 1");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"size":2})")),
+            "t.json: event 0: field \"size\": 2 is outside [0,1]");
+  // Phase sequences.
+  EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"pen","phase":"down","x":0.5,"y":0.5})")),
+            "t.json: event 1: field \"phase\": \"down\" for id 0, which is already down");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"up","x":0.5,"y":0.5})")),
+            "t.json: event 0: field \"phase\": \"up\" for id 0, which is not down");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"cancel","x":0.5,"y":0.5,"id":4})")),
+            "t.json: event 0: field \"phase\": \"cancel\" for id 4, which is not down");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"move","x":0.5,"y":0.5})")),
+            "t.json: event 0: field \"phase\": \"move\" for id 0, which is not down (a pen or "
+            "mouse moving with nothing pressed is \"hover\")");
+  EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"pen","phase":"hover","x":0.5,"y":0.5})")),
+            "t.json: event 1: field \"phase\": \"hover\" for id 0, which is down");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"hover","x":0.5,"y":0.5})")),
+            "t.json: event 0: field \"phase\": a touch cannot hover");
+  EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"touch","phase":"move","x":0.5,"y":0.5})")),
+            "t.json: event 1: field \"type\": id 0 is down as a pen, not a touch");
+  EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"touch","phase":"down","x":0.5,"y":0.5})")),
+            "t.json: event 1: field \"type\": id 0 is down as a pen, not a touch");
+  // Actions.
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action"})")), "t.json: event 0: field \"name\": missing");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":7})")),
+            "t.json: event 0: field \"name\": expected a string, got number 7");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"edit.undo","value":"x"})")),
+            "t.json: event 0: field \"value\": edit.undo takes no value");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"timeline.seek"})")),
+            "t.json: event 0: field \"value\": missing; timeline.seek needs a number >= 0");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"timeline.seek","value":-2})")),
+            "t.json: event 0: field \"value\": timeline.seek: -2 must be >= 0");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.zoom","value":0})")),
+            "t.json: event 0: field \"value\": camera.zoom: 0 must be > 0");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":[1,2]})")),
+            "t.json: event 0: field \"value\": expected a string, got an array");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":"1,2"})")),
+            "t.json: event 0: field \"value\": camera.pan: \"1,2\" is not two numbers \"dx dy\"");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"kiosk.scenario","value":""})")),
+            "t.json: event 0: field \"value\": empty; kiosk.scenario needs a text value");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"tool.ink","x":1})")),
+            "t.json: event 0: field \"x\": unknown field for an action");
+  // Only the first bad event is reported.
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"tool.ink"},{"t":1,"type":"x"},{"t":2,"type":"y"})")),
+            "t.json: event 1: field \"type\": \"x\" is not one of pen|touch|mouse|action");
+}
+
+TEST(Trace, StringsLikeNanAndInfinityAreWrongTypes) {
+  for (const char* v : {"\"NaN\"", "\"nan\"", "\"Infinity\"", "\"-inf\""}) {
+    const std::string e = std::string(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":)") + v + "}";
+    EXPECT_NE(refusal(with_events(e)).find("field \"y\": expected a number, got string"), std::string::npos) << v;
+  }
+  // JSON itself has no NaN literal.
+  EXPECT_NE(refusal(with_events(R"({"t":NaN,"type":"pen"})")).find("malformed JSON at line 1"),
+            std::string::npos);
+}
+
+TEST(Trace, RefusesTooManyEvents) {
+  // After the first bad event the rest are only counted, so this is cheap to parse.
+  std::string events;
+  events.reserve(2 * (kMaxTraceEvents + 1));
+  for (std::size_t i = 0; i <= kMaxTraceEvents; ++i) events += i ? ",0" : "0";
+  EXPECT_EQ(refusal(with_events(events)), "t.json: field \"events\": more than 2000000 events");
+}
+
+TEST(Trace, RefusesHugeInput) {
+  const std::string huge(std::size_t(kMaxTraceBytes) + 1, ' ');
+  EXPECT_EQ(refusal(huge), "t.json: the trace is 67108865 bytes, more than the 64 MiB limit");
+
+  TempDir dir;
+  const fs::path big = dir.path() / "big.json";
+  { std::ofstream(big) << "{"; }
+  fs::resize_file(big, kMaxTraceBytes + 4096);  // sparse: cheap to make
+  auto t = load_trace(big);
+  ASSERT_FALSE(t);
+  EXPECT_EQ(t.error().message(), "big.json: the file is 67112960 bytes, more than the 64 MiB limit");
+}
+
+TEST(Trace, RefusesUnreadableFiles) {
+  auto missing = load_trace("/nonexistent/dir/none.json");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().message(),
+            "none.json: cannot read /nonexistent/dir/none.json: No such file or directory");
+  TempDir dir;
+  auto is_dir = load_trace(dir.path());
+  ASSERT_FALSE(is_dir);
+  EXPECT_NE(is_dir.error().message().find("it is a directory"), std::string::npos);
+}
+
+TEST(Trace, RoundTripIsExact) {
+  auto t = load_trace(kTraces / "good_all_fields.json");
+  ASSERT_TRUE(t) << t.error().message();
+  const std::string text = serialize_trace(*t);
+  auto back = parse_trace(text, "round.json");
+  ASSERT_TRUE(back) << back.error().message() << "\n" << text;
+  expect_same(*t, *back);
+  EXPECT_EQ(serialize_trace(*back), text);
+}
+
+TEST(Trace, RoundTripIsExactForArbitraryNumbers) {
+  Rng rng(12345);
+  Trace trace;
+  trace.view = {1024, 768};
+  trace.seed = rng.next_u64();
+  double t = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    t += rng.uniform() * 0.1;  // full 53-bit doubles
+    PointerEvent e;
+    e.source = PointerSource::pen;
+    e.id = 7;
+    e.phase = i == 0 ? PointerPhase::down : PointerPhase::move;
+    e.pos = glm::vec2(float(rng.uniform()), float(rng.uniform()));
+    e.pressure = float(rng.uniform());
+    e.tilt = glm::vec2(float(rng.uniform(-90.0, 90.0)), float(rng.uniform(-90.0, 90.0)));
+    e.size = float(rng.uniform() * 1e-6);  // tiny values need exponents
+    e.time = t;
+    trace.events.push_back(e);
+    if (i % 100 == 50)
+      trace.events.push_back(ActionEvent{"timeline.seek", format_double(rng.uniform() * 1e6), t});
+  }
+  auto back = parse_trace(serialize_trace(trace), "random.json");
+  ASSERT_TRUE(back) << back.error().message();
+  expect_same(trace, *back);
+}
+
+TEST(Trace, SerializedHoverAndDefaults) {
+  Trace trace;
+  PointerEvent hover;
+  hover.source = PointerSource::mouse;
+  hover.phase = PointerPhase::move;
+  hover.pos = {0.5f, 0.25f};
+  trace.events.push_back(hover);
+  const std::string text = serialize_trace(trace);
+  EXPECT_EQ(text,
+            "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
+            "{\"t\":0,\"type\":\"mouse\",\"phase\":\"hover\",\"x\":0.5,\"y\":0.25}\n]}\n");
+  EXPECT_EQ(serialize_trace(Trace{}), "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
+}
+
+TEST(Trace, AtomicSaveWritesTheWholeFile) {
+  TempDir dir;
+  auto t = load_trace(kTraces / "good_line.json");
+  ASSERT_TRUE(t);
+  const fs::path out = dir.path() / "session.json";
+  { std::ofstream(out) << "old"; }
+  ASSERT_TRUE(save_trace_atomic(out, *t));
+  EXPECT_EQ(read_text(out), serialize_trace(*t));
+  auto back = load_trace(out);
+  ASSERT_TRUE(back);
+  expect_same(*t, *back);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+  const auto perms = fs::status(out).permissions();
+  EXPECT_NE(perms & fs::perms::others_read, fs::perms::none);
+}
+
+TEST(Trace, AtomicSaveToMissingDirectoryFails) {
+  TempDir dir;
+  auto r = save_trace_atomic(dir.path() / "no" / "such" / "x.json", Trace{});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("cannot create a temporary file in"), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("No such file or directory"), std::string::npos) << r.error();
+  auto onto_dir = save_trace_atomic(dir.path(), Trace{});
+  EXPECT_FALSE(onto_dir);
+}
+
+// Disk full in the middle of writing: a file-size limit makes write() fail after a few
+// kilobytes (this works as root too, unlike a read-only directory). The old file must be
+// left exactly as it was and no temporary file may remain.
+TEST(Trace, FailedSaveLeavesTheOldFileUntouched) {
+  TempDir dir;
+  const fs::path out = dir.path() / "session.json";
+  { std::ofstream(out) << "previous complete trace"; }
+  Trace big;
+  for (int i = 0; i < 2000; ++i) big.events.push_back(ActionEvent{"edit.undo", "", double(i)});
+
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto* old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  auto r = save_trace_atomic(out, big);
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  ::signal(SIGXFSZ, old_handler);
+
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("cannot write"), std::string::npos) << r.error();
+  EXPECT_EQ(read_text(out), "previous complete trace");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(Trace, ReadOnlyDirectoryFailsCleanly) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions (covered by the size-limit test)";
+  TempDir dir;
+  const fs::path out = dir.path() / "session.json";
+  { std::ofstream(out) << "keep"; }
+  fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  auto r = save_trace_atomic(out, Trace{});
+  fs::permissions(dir.path(), fs::perms::owner_all);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(read_text(out), "keep");
+}
+
+}  // namespace
+}  // namespace bs

@@ -1,0 +1,10 @@
+# Render tests: EGL surfaceless (Mesa) into an offscreen target, GLES capped at 3.0.
+# egl_surfaceless.cpp is compiled in directly so the test does not pull in SDL/libinput.
+add_executable(test_render
+  render_test.cpp
+  ${CMAKE_SOURCE_DIR}/tests/util/image_compare.cpp
+  ${CMAKE_SOURCE_DIR}/src/platform/egl_surfaceless.cpp
+)
+target_link_libraries(test_render PRIVATE bs_render bs_ui bs_test_util OpenGL::EGL GTest::gtest_main)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "MESA_GLES_VERSION_OVERRIDE=3.0;MESA_SHADER_CACHE_DISABLE=true")

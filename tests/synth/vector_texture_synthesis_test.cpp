@@ -1,0 +1,289 @@
+#include "synth/vector_texture_synthesis.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "synth_fixtures.hpp"
+
+namespace bs::synth {
+namespace {
+
+using namespace test;
+
+// Tolerances (the statements the tests make):
+constexpr double kHistL1 = 0.35;        // L1 of 18-bin normalised orientation histograms (max 2)
+constexpr double kLengthMeanRel = 0.10; // |mean_synth - mean_ex| / mean_ex
+constexpr double kLengthStdAbs = 0.10;  // |std_synth - std_ex| / mean_ex
+constexpr double kDensityRel = 0.30;    // |density - exemplar density| / exemplar density, averaged windows
+constexpr double kCollinear = 0.15;     // lateral RMS of a cluster's centres / mean stroke length
+
+struct Case {
+  const char* name;
+  Exemplar ex;
+  bool oriented;
+};
+
+std::vector<Case> cases() {
+  return {{"parallel", parallel_fibres(), true},
+          {"crossing", crossing_families(), true},
+          {"curved", curved_bundle(), true},
+          {"dots", sparse_dots(), false},
+          {"single_fibre", [] {
+             Exemplar e;
+             e.strokes.push_back(line_stroke({0.5f, 0.5f}, 0.8f, 0.6f, 0.02f));
+             return e;
+           }(), true}};
+}
+
+VectorTextureResult run(const Exemplar& ex, std::uint64_t seed = 3, float k = 4.0f) {
+  VectorTextureSettings st;
+  st.seed = seed;
+  st.k = k;
+  auto r = synthesize_vector_texture(ex, st);
+  EXPECT_TRUE(r.has_value());
+  return std::move(*r);
+}
+
+int count_in(const std::vector<SynthStroke>& s, glm::vec2 lo, glm::vec2 hi) {
+  int n = 0;
+  for (auto& x : s) {
+    const glm::vec2 c = x.support_center;
+    n += (c.x >= lo.x && c.x < hi.x && c.y >= lo.y && c.y < hi.y) ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(VectorTextureSynthesis, DomainIsKTimesTheFrameAroundIt) {
+  const auto r = run(parallel_fibres(), 3, 4.0f);
+  EXPECT_NEAR(r.domain_min.x, -1.5f, 1e-5f);
+  EXPECT_NEAR(r.domain_max.x, 2.5f, 1e-5f);
+  EXPECT_NEAR(r.domain_min.y, -1.5f, 1e-5f);
+  EXPECT_NEAR(r.domain_max.y, 2.5f, 1e-5f);
+  for (auto& s : r.strokes) {
+    EXPECT_GE(s.support_center.x, r.domain_min.x);
+    EXPECT_LE(s.support_center.x, r.domain_max.x);
+  }
+}
+
+TEST(VectorTextureSynthesis, ExemplarIsReproducedInPlace) {
+  const Exemplar ex = crossing_families();
+  const auto r = run(ex);
+  for (std::size_t i = 0; i < ex.strokes.size(); ++i) {
+    bool found = false;
+    for (auto& s : r.strokes)
+      if (s.source_stroke == int(i) && s.points.size() == ex.strokes[i].points.size() &&
+          glm::length(s.points[0] - ex.strokes[i].points[0]) < 1e-5f && glm::length(s.points.back() - ex.strokes[i].points.back()) < 1e-5f)
+        found = true;
+    EXPECT_TRUE(found) << "exemplar stroke " << i;
+  }
+}
+
+TEST(VectorTextureSynthesis, OrientationHistogramsMatch) {
+  for (auto& c : cases()) {
+    if (!c.oriented) continue;  // dots are isotropic: their segment histogram is noise
+    const auto r = run(c.ex);
+    const double d = l1(orientation_histogram(c.ex.strokes), orientation_histogram(r.strokes));
+    EXPECT_LT(d, kHistL1) << c.name;
+    RecordProperty(std::string("hist_l1_") + c.name, std::to_string(d));
+  }
+}
+
+TEST(VectorTextureSynthesis, LengthDistributionMatches) {
+  for (auto& c : cases()) {
+    const auto r = run(c.ex);
+    std::vector<float> le, ls;
+    for (auto& s : c.ex.strokes) le.push_back(arc_length(s));
+    for (auto& s : r.strokes) ls.push_back(arc_length(s));
+    auto ms = [](const std::vector<float>& v, double& m, double& sd) {
+      m = 0;
+      for (float x : v) m += x;
+      m /= double(v.size());
+      sd = 0;
+      for (float x : v) sd += (x - m) * (x - m);
+      sd = std::sqrt(sd / double(v.size()));
+    };
+    double me, se, mS, sS;
+    ms(le, me, se);
+    ms(ls, mS, sS);
+    EXPECT_LT(std::abs(mS - me) / me, kLengthMeanRel) << c.name;
+    EXPECT_LT(std::abs(sS - se) / me, kLengthStdAbs) << c.name;
+  }
+}
+
+TEST(VectorTextureSynthesis, DensityPerAreaMatchesTheExemplar) {
+  for (auto& c : cases()) {
+    const auto r = run(c.ex);
+    const double ex_density = double(c.ex.strokes.size());  // unit frame
+    // The central region (the exemplar frame) and the 8 frame-sized windows around it.
+    const double central = count_in(r.strokes, {0, 0}, {1, 1});
+    EXPECT_LT(std::abs(central - ex_density) / ex_density, kDensityRel) << c.name << " central";
+    double sum = 0;
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i) {
+        if (i == 0 && j == 0) continue;
+        sum += count_in(r.strokes, {float(i), float(j)}, {float(i) + 1, float(j) + 1});
+      }
+    const double around = sum / 8.0;
+    EXPECT_LT(std::abs(around - ex_density) / ex_density, kDensityRel) << c.name << " around " << around;
+  }
+}
+
+TEST(VectorTextureSynthesis, LowestSupportsStayNearCollinear) {
+  for (auto& c : cases()) {
+    if (!c.oriented) continue;
+    const auto r = run(c.ex);
+    std::map<int, std::vector<const SynthStroke*>> by;
+    for (auto& s : r.strokes) by[s.cluster].push_back(&s);
+    int tested = 0;
+    for (auto& [id, v] : by) {
+      if (v.size() < 2) continue;
+      // line through the centres (PCA) and the RMS of the lateral residual
+      glm::vec2 m(0.0f);
+      float len = 0;
+      for (auto* s : v) {
+        m += s->support_center;
+        len += s->support_length;
+      }
+      m /= float(v.size());
+      len /= float(v.size());
+      double xx = 0, xy = 0, yy = 0;
+      for (auto* s : v) {
+        const glm::vec2 d = s->support_center - m;
+        xx += d.x * d.x;
+        xy += d.x * d.y;
+        yy += d.y * d.y;
+      }
+      const double tr = xx + yy, det = xx * yy - xy * xy;
+      const double l2 = tr / 2 - std::sqrt(std::max(0.0, tr * tr / 4 - det));
+      const double rms = std::sqrt(std::max(0.0, l2) / double(v.size()));
+      EXPECT_LT(rms / len, kCollinear) << c.name << " cluster " << id;
+      // and the strokes follow the line they sit on
+      for (auto* s : v) {
+        const float d = std::abs(s->direction.x * v[0]->direction.y - s->direction.y * v[0]->direction.x);
+        EXPECT_LT(d, 0.2f) << c.name << " cluster " << id;
+      }
+      ++tested;
+    }
+    EXPECT_GT(tested, 3) << c.name;
+  }
+}
+
+TEST(VectorTextureSynthesis, DomainCoveredWithoutEmptyBands) {
+  for (auto& c : cases()) {
+    const auto r = run(c.ex);
+    // Strips at least 1.5 exemplar element spacings wide (a sparse exemplar is a sparse
+    // lattice: narrower strips can fall between its rows), at most 8 per axis.
+    const glm::vec2 size = r.domain_max - r.domain_min;
+    const float spacing = std::sqrt(1.0f / float(c.ex.strokes.size()));
+    const int strips = std::clamp(int(size.x / (1.5f * spacing)), 2, 8);
+    for (int axis = 0; axis < 2; ++axis) {
+      std::vector<int> cnt(strips, 0);
+      for (auto& s : r.strokes) {
+        const float t = (s.support_center[axis] - r.domain_min[axis]) / size[axis];
+        cnt[std::size_t(std::clamp(int(t * strips), 0, strips - 1))]++;
+      }
+      const double mean = double(r.strokes.size()) / strips;
+      for (int i = 0; i < strips; ++i)
+        EXPECT_GT(cnt[std::size_t(i)], 0.3 * mean) << c.name << " axis " << axis << " strip " << i;
+    }
+  }
+}
+
+TEST(VectorTextureSynthesis, SeededRunsAreIdenticalAndSeedsDiffer) {
+  for (auto& c : cases()) {
+    const auto a = run(c.ex, 9), b = run(c.ex, 9), d = run(c.ex, 10);
+    ASSERT_EQ(a.strokes.size(), b.strokes.size()) << c.name;
+    for (std::size_t i = 0; i < a.strokes.size(); ++i) {
+      ASSERT_EQ(a.strokes[i].points.size(), b.strokes[i].points.size());
+      for (std::size_t k = 0; k < a.strokes[i].points.size(); ++k) ASSERT_EQ(a.strokes[i].points[k], b.strokes[i].points[k]);
+      ASSERT_EQ(a.strokes[i].cluster, b.strokes[i].cluster);
+    }
+    bool differ = a.strokes.size() != d.strokes.size();
+    for (std::size_t i = 0; !differ && i < a.strokes.size(); ++i) differ = a.strokes[i].points != d.strokes[i].points;
+    EXPECT_TRUE(differ) << c.name;
+  }
+}
+
+// Both scales of a grouped exemplar survive synthesis: each fibre's nearest neighbour
+// above it (among fibres overlapping it along x by half its length) is either a fine gap
+// (0.06, 2 of 3 in the exemplar) or a coarse one (0.36 between groups, 1 of 3), and the
+// band between the two scales stays nearly empty.
+TEST(VectorTextureSynthesis, AlignmentsAtTwoScalesAreReproduced) {
+  const Exemplar ex = grouped_fibres();
+  const auto r = run(ex);
+  int fine = 0, coarse = 0, between = 0, total = 0;
+  for (auto& a : r.strokes) {
+    const glm::vec2 ca = a.support_center;
+    float best = 1e9f;
+    for (auto& b : r.strokes) {
+      if (&a == &b) continue;
+      const glm::vec2 d = b.support_center - ca;
+      if (d.y <= 0.0f || std::abs(d.x) > 0.5f * a.support_length) continue;
+      best = std::min(best, d.y);
+    }
+    if (best > 1.0f) continue;
+    ++total;
+    if (best < 0.1f) ++fine;
+    else if (best > 0.2f && best < 0.5f) ++coarse;
+    else if (best >= 0.1f && best <= 0.2f) ++between;
+  }
+  ASSERT_GT(total, 50);
+  const double f = double(fine) / total, c = double(coarse) / total, m = double(between) / total;
+  EXPECT_GT(f, 0.5) << f;
+  EXPECT_LT(f, 0.8) << f;
+  EXPECT_GT(c, 0.15) << c;
+  EXPECT_LT(m, 0.1) << m;
+}
+
+TEST(VectorTextureSynthesis, OneFibreGivesAFieldOfVariedFibres) {
+  Exemplar e;
+  e.strokes.push_back(line_stroke({0.5f, 0.5f}, 0.8f, 0.6f, 0.02f));
+  const auto r = run(e);
+  EXPECT_GT(r.strokes.size(), 10u);
+  EXPECT_GT(r.cluster_count, 3);
+  std::vector<float> angles;
+  for (auto& s : r.strokes) angles.push_back(std::atan2(s.direction.y, s.direction.x));
+  std::sort(angles.begin(), angles.end());
+  EXPECT_GT(angles.back() - angles.front(), 0.01f);  // not perfect copies
+}
+
+TEST(VectorTextureSynthesis, CancelledJobGivesNullopt) {
+  VectorTextureSettings st;
+  st.job = JobControl::make();
+  st.job.cancel();
+  EXPECT_FALSE(synthesize_vector_texture(parallel_fibres(), st).has_value());
+}
+
+TEST(VectorTextureSynthesis, ProgressReachesOne) {
+  VectorTextureSettings st;
+  st.job = JobControl::make();
+  float last = 0;
+  st.job.progress = [&](float f) { last = f; };
+  ASSERT_TRUE(synthesize_vector_texture(crossing_families(), st).has_value());
+  EXPECT_FLOAT_EQ(last, 1.0f);
+}
+
+TEST(VectorTextureSynthesis, BadInputDoesNotCrash) {
+  Exemplar e;
+  ExemplarStroke s;
+  s.points = {{NAN, NAN}};
+  e.strokes.push_back(s);
+  VectorTextureSettings st;
+  st.k = NAN;
+  auto r = synthesize_vector_texture(e, st);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_TRUE(r->strokes.empty());
+  EXPECT_FALSE(r->note.empty());
+  // Two coincident points: a zero-length stroke is a dot.
+  Exemplar d;
+  ExemplarStroke z;
+  z.points = {{0.5f, 0.5f}, {0.5f, 0.5f}};
+  d.strokes.push_back(z);
+  auto rd = synthesize_vector_texture(d, VectorTextureSettings{});
+  ASSERT_TRUE(rd.has_value());
+  EXPECT_GT(rd->strokes.size(), 1u);
+}
+
+}  // namespace
+}  // namespace bs::synth

@@ -1,0 +1,318 @@
+#include "ui/ui.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+namespace bs::ui {
+namespace {
+
+PointerEvent ev(std::int32_t id, PointerPhase phase, glm::vec2 px, glm::ivec2 view) {
+  PointerEvent e;
+  e.id = id;
+  e.phase = phase;
+  e.source = PointerSource::touch;
+  e.pos = px / glm::vec2(view);
+  return e;
+}
+
+glm::vec2 centre(const ButtonView& b) { return 0.5f * (b.min + b.max); }
+
+// A tap: down, up at the same place; returns what the UI emitted on up.
+std::optional<ActionEvent> tap(Ui& ui, glm::vec2 px, glm::ivec2 view, std::int32_t id = 1) {
+  const auto down = ev(id, PointerPhase::down, px, view);
+  if (!ui.wants(down)) return std::nullopt;
+  EXPECT_FALSE(ui.handle(down).has_value());
+  const auto up = ev(id, PointerPhase::up, px, view);
+  EXPECT_TRUE(ui.wants(up));
+  return ui.handle(up);
+}
+
+bool overlap(glm::vec2 a0, glm::vec2 a1, glm::vec2 b0, glm::vec2 b1) {
+  return a0.x < b1.x && b0.x < a1.x && a0.y < b1.y && b0.y < a1.y;
+}
+
+void expect_sane_layout(const Ui& ui, glm::ivec2 view) {
+  EXPECT_TRUE(ui.fits()) << view.x << "x" << view.y;
+  const float mm = ui.px_per_mm();
+  auto all = ui.buttons();
+  all.push_back(ui.play_button());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const ButtonView& b = all[i];
+    EXPECT_GE((b.max.x - b.min.x) / mm, 10.0f - 1e-4f) << b.action << " " << b.value;
+    EXPECT_GE((b.max.y - b.min.y) / mm, 10.0f - 1e-4f) << b.action << " " << b.value;
+    EXPECT_GE(b.min.x, 0.0f);
+    EXPECT_GE(b.min.y, 0.0f);
+    EXPECT_LE(b.max.x, float(view.x));
+    EXPECT_LE(b.max.y, float(view.y));
+    for (std::size_t j = 0; j < i; ++j) EXPECT_FALSE(overlap(b.min, b.max, all[j].min, all[j].max)) << b.action;
+  }
+  // The track is a touch target too: at least 10 mm tall.
+  EXPECT_GE((ui.track_max().y - ui.track_min().y) / mm, 10.0f - 1e-4f);
+  EXPECT_GT(ui.track_max().x - ui.track_min().x, 100.0f * mm);
+}
+
+TEST(Ui, ButtonsAreAtLeastTenMillimetresAndTheLayoutFits) {
+  for (glm::ivec2 view : {glm::ivec2{1920, 1080}, glm::ivec2{1280, 800}, glm::ivec2{3840, 2160}}) {
+    Ui ui;
+    ui.layout(view);
+    EXPECT_NEAR(ui.px_per_mm(), float(view.x) / 531.4f, 1e-4f);
+    expect_sane_layout(ui, view);
+  }
+}
+
+TEST(Ui, ToolboxGainsColumnsInsteadOfShrinking) {
+  Ui ui;
+  const glm::ivec2 wide{1920, 560};  // a letterbox window: too short for two columns
+  ui.layout(wide);
+  expect_sane_layout(ui, wide);
+  std::set<float> columns;
+  for (const auto& b : ui.buttons()) columns.insert(b.min.x);
+  EXPECT_GT(columns.size(), 2u);
+}
+
+TEST(Ui, EveryButtonCentreTapsItsAction) {
+  const glm::ivec2 view{1920, 1080};
+  Ui ui;
+  ui.layout(view);
+  std::set<std::string> tools;
+  ASSERT_GE(ui.buttons().size(), 19u);
+  for (const ButtonView& b : ui.buttons()) {
+    const auto a = tap(ui, centre(b), view);
+    ASSERT_TRUE(a.has_value()) << b.action;
+    EXPECT_EQ(a->name, b.action);
+    EXPECT_EQ(a->value, b.value);
+    if (b.action.starts_with("tool.")) tools.insert(b.action);
+  }
+  EXPECT_EQ(tools.size(), 10u);
+  const auto play = tap(ui, centre(ui.play_button()), view);
+  ASSERT_TRUE(play.has_value());
+  EXPECT_EQ(play->name, "timeline.toggle");
+}
+
+TEST(Ui, CaptureKeepsADragThatStartedOnAWidget) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  const ButtonView b = ui.buttons()[3];
+  const glm::vec2 canvas{900.0f, 300.0f};
+  // Down on a button, slide onto the canvas: the moves stay the UI's, and lifting
+  // outside the button aborts the tap.
+  ASSERT_TRUE(ui.wants(ev(7, PointerPhase::down, centre(b), view)));
+  EXPECT_FALSE(ui.handle(ev(7, PointerPhase::down, centre(b), view)));
+  EXPECT_TRUE(ui.wants(ev(7, PointerPhase::move, canvas, view)));
+  EXPECT_FALSE(ui.handle(ev(7, PointerPhase::move, canvas, view)));
+  EXPECT_TRUE(ui.wants(ev(7, PointerPhase::up, canvas, view)));
+  EXPECT_FALSE(ui.handle(ev(7, PointerPhase::up, canvas, view)));
+  // Released: the same id is free again, and a canvas down is not the UI's.
+  EXPECT_FALSE(ui.wants(ev(7, PointerPhase::move, canvas, view)));
+  EXPECT_FALSE(ui.wants(ev(8, PointerPhase::down, canvas, view)));
+  EXPECT_FALSE(ui.wants(ev(8, PointerPhase::move, centre(b), view)));  // a canvas stroke passing over
+  EXPECT_FALSE(ui.wants(ev(8, PointerPhase::up, centre(b), view)));
+  // Down on the toolbox panel between buttons: swallowed, no action.
+  const glm::vec2 gap{0.5f * (ui.buttons()[0].max.x + ui.buttons()[1].min.x), centre(ui.buttons()[0]).y};
+  ASSERT_TRUE(ui.wants(ev(9, PointerPhase::down, gap, view)));
+  EXPECT_FALSE(ui.handle(ev(9, PointerPhase::down, gap, view)));
+  EXPECT_FALSE(ui.handle(ev(9, PointerPhase::up, gap, view)));
+  // Cancel aborts a tap.
+  ASSERT_TRUE(ui.wants(ev(10, PointerPhase::down, centre(b), view)));
+  EXPECT_FALSE(ui.handle(ev(10, PointerPhase::cancel, centre(b), view)));
+  EXPECT_FALSE(ui.wants(ev(10, PointerPhase::up, centre(b), view)));
+}
+
+TEST(Ui, TwoFingersTapTwoButtons) {
+  const glm::ivec2 view{1920, 1080};
+  Ui ui;
+  ui.layout(view);
+  const ButtonView a = ui.buttons()[0], b = ui.buttons()[12];
+  ASSERT_TRUE(ui.wants(ev(1, PointerPhase::down, centre(a), view)));
+  ui.handle(ev(1, PointerPhase::down, centre(a), view));
+  ASSERT_TRUE(ui.wants(ev(2, PointerPhase::down, centre(b), view)));
+  ui.handle(ev(2, PointerPhase::down, centre(b), view));
+  auto rb = ui.handle(ev(2, PointerPhase::up, centre(b), view));
+  auto ra = ui.handle(ev(1, PointerPhase::up, centre(a), view));
+  ASSERT_TRUE(ra && rb);
+  EXPECT_EQ(ra->name, a.action);
+  EXPECT_EQ(rb->name, b.action);
+  EXPECT_EQ(rb->value, b.value);
+}
+
+TEST(Ui, TrackDragSeeksToTheTimeUnderTheFinger) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  UiState s;
+  s.duration = 40.0;
+  ui.set_state(s);
+  const float x0 = ui.track_min().x, x1 = ui.track_max().x;
+  const float y = 0.5f * (ui.track_min().y + ui.track_max().y);
+  auto at = [&](float f) { return glm::vec2(x0 + f * (x1 - x0), y); };
+  ASSERT_TRUE(ui.wants(ev(3, PointerPhase::down, at(0.25f), view)));
+  auto d = ui.handle(ev(3, PointerPhase::down, at(0.25f), view));
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->name, "timeline.seek");
+  EXPECT_NEAR(std::stod(d->value), 10.0, 0.01);
+  auto m = ui.handle(ev(3, PointerPhase::move, at(0.5f), view));
+  ASSERT_TRUE(m.has_value());
+  EXPECT_NEAR(std::stod(m->value), 20.0, 0.01);
+  // Dragging past the end (even off the bar) clamps.
+  auto past = ui.handle(ev(3, PointerPhase::move, {x1 + 300.0f, 100.0f}, view));
+  ASSERT_TRUE(past.has_value());
+  EXPECT_EQ(past->value, "40");
+  auto before = ui.handle(ev(3, PointerPhase::move, {x0 - 50.0f, y}, view));
+  ASSERT_TRUE(before.has_value());
+  EXPECT_EQ(before->value, "0");
+  EXPECT_FALSE(ui.handle(ev(3, PointerPhase::up, at(0.1f), view)).has_value());
+  // The time marker is drawn where the time is.
+  s.time = 30.0;
+  ui.set_state(s);
+  EXPECT_NEAR(ui.x_at(30.0), x0 + 0.75f * (x1 - x0), 1e-3f);
+  EXPECT_NEAR(ui.time_at(ui.x_at(12.5)), 12.5, 1e-3);
+}
+
+TEST(Ui, UnimplementedToolsAreGreyedAndInert) {
+  const glm::ivec2 view{1920, 1080};
+  Ui ui;
+  ui.layout(view);
+  UiState s;
+  s.active_tool = "tool.ink";
+  s.implemented_tools = {"tool.ink", "tool.brush"};
+  ui.set_state(s);
+  int disabled = 0;
+  for (const ButtonView& b : ui.buttons()) {
+    if (b.action == "tool.ink") {
+      EXPECT_TRUE(b.active);
+    }
+    if (b.action == "tool.cut") {
+      EXPECT_FALSE(b.enabled);
+      EXPECT_FALSE(tap(ui, centre(b), view).has_value());
+    }
+    if (b.action == "edit.undo") {
+      EXPECT_TRUE(b.enabled);
+    }
+    disabled += !b.enabled;
+  }
+  EXPECT_EQ(disabled, 8);
+  // The greyed look reaches the draw list: icon lines in the disabled colour.
+  const glm::vec4 grey = builtin_theme().color("icon_disabled");
+  int grey_lines = 0;
+  for (const DrawPolyline& l : ui.draw_list().lines) grey_lines += l.color == grey;
+  EXPECT_GE(grey_lines, 8);
+}
+
+TEST(Ui, DrawListChangesOnlyWithTheState) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  const std::uint64_t r0 = ui.draw_list().revision;
+  UiState s;
+  ui.set_state(s);
+  EXPECT_EQ(ui.draw_list().revision, r0);
+  s.playing = true;
+  s.event_times = {1.0, 2.0, 3.0};
+  ui.set_state(s);
+  const DrawList& d = ui.draw_list();
+  EXPECT_GT(d.revision, r0);
+  EXPECT_EQ(ui.play_button().icon, "pause");
+  EXPECT_GE(d.rects.size(), ui.buttons().size() + 3);
+  int markers = 0;
+  for (const DrawPolyline& l : d.lines) {
+    for (glm::vec2 p : l.points) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+    markers += l.points.size() == 1 && l.color == builtin_theme().color("event_marker");
+  }
+  EXPECT_EQ(markers, 3);
+}
+
+TEST(Ui, EveryBuiltInButtonHasAnIcon) {
+  const IconSet& icons = builtin_icons();
+  for (const GroupSpec& g : builtin_layout().toolbox.groups)
+    for (const ButtonSpec& b : g.buttons) EXPECT_TRUE(icons.contains(b.icon)) << b.icon;
+  EXPECT_TRUE(icons.contains("play"));
+  EXPECT_TRUE(icons.contains("pause"));
+  for (const auto& [name, lines] : icons)
+    for (const IconPolyline& l : lines)
+      for (glm::vec2 p : l.points) EXPECT_TRUE(p.x >= 0.0f && p.x <= 1.0f && p.y >= 0.0f && p.y <= 1.0f) << name;
+}
+
+class UiFiles : public ::testing::Test {
+protected:
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bs_ui_test_" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir); }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) {
+    const auto p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+TEST_F(UiFiles, TheShippedFilesLoad) {
+  Ui ui;
+  const std::string root = BIOSKETCH_SOURCE_ROOT;
+  auto r = ui.load(root + "/ui/layout.json", root + "/ui/theme.json");
+  EXPECT_TRUE(r.has_value()) << r.error();
+}
+
+TEST_F(UiFiles, BadLayoutFilesAreRefusedWithTheFileAndReasonAndTheOldLayoutStays) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  const auto before = ui.buttons();
+  const std::string theme = std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/theme.json";
+
+  auto missing = ui.load((dir / "nope.json").string(), theme);
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_NE(missing.error().find("nope.json"), std::string::npos) << missing.error();
+
+  const std::string broken = write("broken.json", "{ \"format\": \"bio-sketch-layout\", ");
+  auto r1 = ui.load(broken, theme);
+  ASSERT_FALSE(r1.has_value());
+  EXPECT_NE(r1.error().find("broken.json"), std::string::npos) << r1.error();
+  EXPECT_NE(r1.error().find("not valid JSON"), std::string::npos) << r1.error();
+
+  const std::string small = write("small.json", R"({"format":"bio-sketch-layout","version":1,
+    "toolbox":{"button_mm":6,"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"}]}]},"timeline":{}})");
+  auto r2 = ui.load(small, theme);
+  ASSERT_FALSE(r2.has_value());
+  EXPECT_NE(r2.error().find("$.toolbox.button_mm"), std::string::npos) << r2.error();
+
+  const std::string unknown = write("unknown.json", R"({"format":"bio-sketch-layout","version":1,
+    "toolbox":{"groups":[{"buttons":[{"action":"tool.teleport","icon":"ink"}]}]},"timeline":{}})");
+  auto r3 = ui.load(unknown, theme);
+  ASSERT_FALSE(r3.has_value());
+  EXPECT_NE(r3.error().find("tool.teleport"), std::string::npos) << r3.error();
+  EXPECT_NE(r3.error().find("buttons[0].action"), std::string::npos) << r3.error();
+
+  const std::string bad_theme = write("theme.json", R"({"format":"bio-sketch-theme","version":1,"colors":{"panel":"red"}})");
+  auto r4 = ui.load(std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/layout.json", bad_theme);
+  ASSERT_FALSE(r4.has_value());
+  EXPECT_NE(r4.error().find("$.colors.panel"), std::string::npos) << r4.error();
+
+  ASSERT_EQ(ui.buttons().size(), before.size());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    EXPECT_EQ(ui.buttons()[i].action, before[i].action);
+    EXPECT_EQ(ui.buttons()[i].min, before[i].min);
+  }
+}
+
+TEST_F(UiFiles, ALoadedLayoutReplacesTheButtons) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  const std::string two = write("two.json", R"({"format":"bio-sketch-layout","version":1,
+    "toolbox":{"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"},
+                                     {"action":"shape.category","value":"skin","icon":"skin"}]}]},"timeline":{}})");
+  auto r = ui.load(two, std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/theme.json");
+  ASSERT_TRUE(r.has_value()) << r.error();
+  ASSERT_EQ(ui.buttons().size(), 2u);
+  auto a = tap(ui, centre(ui.buttons()[1]), view);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->name, "shape.category");
+  EXPECT_EQ(a->value, "skin");
+}
+
+}  // namespace
+}  // namespace bs::ui

@@ -1,0 +1,328 @@
+#include "ui/ui.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "input/number_text.hpp"
+
+namespace bs::ui {
+namespace {
+
+bool inside(glm::vec2 p, glm::vec2 lo, glm::vec2 hi) {
+  return p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y;
+}
+
+std::expected<std::string, std::string> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::unexpected(path + ": cannot open the file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return std::unexpected(path + ": read error");
+  return ss.str();
+}
+
+// Revisions are unique across every Ui, so a renderer that caches by (list address,
+// revision) never mistakes a new Ui at a reused address for the old one.
+std::uint64_t next_revision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+// Tick steps in seconds, from fine to coarse; the first at least tick_min_spacing apart wins.
+constexpr double kTickSteps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 300, 600, 1800, 3600};
+
+}  // namespace
+
+Ui::Ui() : m_layout(builtin_layout()), m_theme(builtin_theme()), m_icons(builtin_icons()) { relayout(); }
+
+std::expected<void, std::string> Ui::load(const std::string& layout_path, const std::string& theme_path) {
+  auto layout_text = read_file(layout_path);
+  if (!layout_text) return std::unexpected(layout_text.error());
+  auto theme_text = read_file(theme_path);
+  if (!theme_text) return std::unexpected(theme_text.error());
+  auto layout = parse_layout(*layout_text, layout_path);
+  if (!layout) return std::unexpected(layout.error());
+  auto theme = parse_theme(*theme_text, theme_path);
+  if (!theme) return std::unexpected(theme.error());
+  for (const GroupSpec& g : layout->toolbox.groups)
+    for (const ButtonSpec& b : g.buttons)
+      if (!m_icons.contains(b.icon))
+        return std::unexpected(layout_path + ": button " + b.action + ": unknown icon \"" + b.icon + "\"");
+  m_layout = std::move(*layout);
+  m_theme = std::move(*theme);
+  m_captures.clear();
+  relayout();
+  return {};
+}
+
+void Ui::layout(glm::ivec2 view_px) {
+  if (view_px == m_view && !m_buttons.empty()) return;
+  m_view = view_px;
+  relayout();
+}
+
+void Ui::set_px_per_mm(float px_per_mm) {
+  m_px_per_mm_override = (std::isfinite(px_per_mm) && px_per_mm > 0.0f) ? px_per_mm : 0.0f;
+  relayout();
+}
+
+void Ui::relayout() {
+  const glm::vec2 view{std::max(m_view.x, 1), std::max(m_view.y, 1)};
+  m_px_per_mm = m_px_per_mm_override > 0.0f ? m_px_per_mm_override : view.x / m_layout.table_width_mm;
+  const float k = m_px_per_mm;
+  const ToolboxSpec& tb = m_layout.toolbox;
+  const TimelineSpec& tl = m_layout.timeline;
+
+  // Timeline bar along the bottom.
+  m_bar_min = {tl.margin_mm * k, view.y - (tl.margin_mm + tl.height_mm) * k};
+  m_bar_max = {view.x - tl.margin_mm * k, view.y - tl.margin_mm * k};
+  const float bar_h = m_bar_max.y - m_bar_min.y;
+  const float play = tl.button_mm * k;
+  m_play = {};
+  m_play.action = "timeline.toggle";
+  m_play.icon = "play";
+  m_play.min = {m_bar_min.x + tl.padding_mm * k, m_bar_min.y + 0.5f * (bar_h - play)};
+  m_play.max = m_play.min + glm::vec2(play);
+  m_track_min = {m_play.max.x + 2.0f * tl.padding_mm * k + 0.5f * tl.marker_mm * k, m_bar_min.y};
+  m_track_max = {m_bar_max.x - 2.0f * tl.padding_mm * k - 0.5f * tl.marker_mm * k, m_bar_max.y};
+
+  // Toolbox: as many columns as it takes to fit above the timeline.
+  const float avail_h = m_bar_min.y - 2.0f * tb.margin_mm * k;
+  auto height_for = [&](int columns) {
+    float h = 2.0f * tb.padding_mm;
+    for (std::size_t g = 0; g < tb.groups.size(); ++g) {
+      const int rows = int((tb.groups[g].buttons.size() + std::size_t(columns) - 1) / std::size_t(columns));
+      h += float(rows) * tb.button_mm + float(std::max(rows - 1, 0)) * tb.gap_mm;
+      if (g + 1 < tb.groups.size()) h += tb.group_gap_mm;
+    }
+    return h * k;
+  };
+  int columns = std::max(tb.columns, 1);
+  while (columns < 8 && height_for(columns) > avail_h) ++columns;
+  const float width = (2.0f * tb.padding_mm + float(columns) * tb.button_mm + float(columns - 1) * tb.gap_mm) * k;
+  m_toolbox_min = glm::vec2(tb.margin_mm * k);
+  m_toolbox_max = m_toolbox_min + glm::vec2(width, height_for(columns));
+
+  m_buttons.clear();
+  float y = m_toolbox_min.y + tb.padding_mm * k;
+  const float step = (tb.button_mm + tb.gap_mm) * k;
+  for (std::size_t g = 0; g < tb.groups.size(); ++g) {
+    const auto& buttons = tb.groups[g].buttons;
+    for (std::size_t i = 0; i < buttons.size(); ++i) {
+      ButtonView v;
+      v.action = buttons[i].action;
+      v.value = buttons[i].value;
+      v.icon = buttons[i].icon;
+      v.min = {m_toolbox_min.x + tb.padding_mm * k + float(i % std::size_t(columns)) * step,
+               y + float(i / std::size_t(columns)) * step};
+      v.max = v.min + glm::vec2(tb.button_mm * k);
+      m_buttons.push_back(std::move(v));
+    }
+    const int rows = int((buttons.size() + std::size_t(columns) - 1) / std::size_t(columns));
+    y += float(rows) * tb.button_mm * k + float(rows - 1) * tb.gap_mm * k + tb.group_gap_mm * k;
+  }
+
+  m_fits = height_for(columns) <= avail_h && m_toolbox_max.x <= view.x && m_track_max.x - m_track_min.x > play;
+  m_dirty = true;
+  set_state(m_state);  // recompute enabled/active flags
+  m_dirty = true;
+}
+
+void Ui::set_state(const UiState& state) {
+  const bool same = state == m_state;
+  if (!same) m_state = state;
+  for (ButtonView& b : m_buttons) {
+    const bool is_tool = b.action.starts_with("tool.");
+    b.enabled = !is_tool || m_state.implemented_tools.empty() ||
+                std::find(m_state.implemented_tools.begin(), m_state.implemented_tools.end(), b.action) !=
+                    m_state.implemented_tools.end();
+    b.active = (is_tool && b.action == m_state.active_tool) ||
+               (b.action == "shape.category" && b.value == m_state.category);
+  }
+  m_play.icon = m_state.playing ? "pause" : "play";
+  m_play.active = m_state.playing;
+  if (!same) m_dirty = true;
+}
+
+double Ui::duration() const {
+  return m_state.duration > 0.0 && std::isfinite(m_state.duration) ? m_state.duration
+                                                                  : m_layout.timeline.default_duration_s;
+}
+
+double Ui::time_at(float x_px) const {
+  const float w = m_track_max.x - m_track_min.x;
+  if (!(w > 0.0f) || !std::isfinite(x_px)) return 0.0;
+  return double(std::clamp((x_px - m_track_min.x) / w, 0.0f, 1.0f)) * duration();
+}
+
+float Ui::x_at(double seconds) const {
+  const double f = std::isfinite(seconds) ? std::clamp(seconds / duration(), 0.0, 1.0) : 0.0;
+  return m_track_min.x + float(f) * (m_track_max.x - m_track_min.x);
+}
+
+Ui::Target Ui::hit(glm::vec2 px, int& button) const {
+  button = -1;
+  for (std::size_t i = 0; i < m_buttons.size(); ++i)
+    if (inside(px, m_buttons[i].min, m_buttons[i].max)) {
+      button = int(i);
+      return Target::button;
+    }
+  if (inside(px, m_play.min, m_play.max)) return Target::play;
+  if (inside(px, m_bar_min, m_bar_max)) return px.x >= m_play.max.x ? Target::track : Target::panel;
+  if (inside(px, m_toolbox_min, m_toolbox_max)) return Target::panel;
+  return Target::none;
+}
+
+Ui::Capture* Ui::find_capture(std::int32_t id) {
+  for (Capture& c : m_captures)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+bool Ui::wants(const PointerEvent& e) {
+  if (e.phase == PointerPhase::down) {
+    const glm::vec2 px = e.pos * glm::vec2(m_view);
+    int b = -1;
+    const Target t = hit(px, b);
+    std::erase_if(m_captures, [&](const Capture& c) { return c.id == e.id; });
+    if (t == Target::none) return false;
+    m_captures.push_back({e.id, t, b, true});
+    m_dirty = true;
+    return true;
+  }
+  return find_capture(e.id) != nullptr;
+}
+
+ActionEvent Ui::seek_event(glm::vec2 px, double time) const {
+  // Millisecond resolution keeps traces readable; the timeline cannot be read finer.
+  const double t = std::round(time_at(px.x) * 1000.0) / 1000.0;
+  return ActionEvent{"timeline.seek", format_double(t), time};
+}
+
+std::optional<ActionEvent> Ui::handle(const PointerEvent& e) {
+  Capture* c = find_capture(e.id);
+  if (e.phase == PointerPhase::down && (!c || c->target == Target::none)) {
+    if (!wants(e)) return std::nullopt;
+    c = find_capture(e.id);
+  }
+  if (!c) return std::nullopt;
+  const glm::vec2 px = e.pos * glm::vec2(m_view);
+  std::optional<ActionEvent> out;
+  switch (c->target) {
+    case Target::track:
+      if (e.phase == PointerPhase::down || e.phase == PointerPhase::move) out = seek_event(px, e.time);
+      break;
+    case Target::button:
+    case Target::play: {
+      const ButtonView& b = c->target == Target::play ? m_play : m_buttons[std::size_t(c->button)];
+      const bool now_inside = std::isfinite(px.x) && std::isfinite(px.y) && inside(px, b.min, b.max);
+      if (now_inside != c->inside) m_dirty = true;
+      c->inside = now_inside;
+      if (e.phase == PointerPhase::up && now_inside && b.enabled) out = ActionEvent{b.action, b.value, e.time};
+      break;
+    }
+    default:
+      break;
+  }
+  if (e.phase == PointerPhase::up || e.phase == PointerPhase::cancel) {
+    std::erase_if(m_captures, [&](const Capture& k) { return k.id == e.id; });
+    m_dirty = true;
+  }
+  return out;
+}
+
+void Ui::add_icon(const std::string& name, glm::vec2 min, glm::vec2 max, glm::vec4 color, float width) {
+  auto it = m_icons.find(name);
+  if (it == m_icons.end()) return;
+  const glm::vec2 size = max - min;
+  for (const IconPolyline& line : it->second) {
+    DrawPolyline p;
+    p.width = width;
+    p.color = color;
+    p.closed = line.closed;
+    for (const glm::vec2& q : line.points) p.points.push_back(min + q * size);
+    m_draw.lines.push_back(std::move(p));
+  }
+}
+
+void Ui::rebuild_draw_list() {
+  const float k = m_px_per_mm;
+  const ThemeSpec& th = m_theme;
+  m_draw = DrawList{};
+  m_draw.revision = next_revision();
+
+  const float border = th.line("border") * k;
+  const float corner = m_layout.toolbox.corner_mm * k;
+  m_draw.rects.push_back({m_toolbox_min, m_toolbox_max, corner * 1.5f, th.color("panel"), th.color("panel_border"), border});
+  m_draw.rects.push_back({m_bar_min, m_bar_max, m_layout.timeline.corner_mm * k * 1.5f, th.color("panel"),
+                          th.color("panel_border"), border});
+
+  auto pressed = [&](Target t, int index) {
+    for (const Capture& c : m_captures)
+      if (c.target == t && c.button == index && c.inside) return true;
+    return false;
+  };
+  auto draw_button = [&](const ButtonView& b, bool is_pressed) {
+    glm::vec4 fill = th.color("button");
+    glm::vec4 icon = th.color("icon");
+    if (!b.enabled) {
+      fill = th.color("button_disabled");
+      icon = th.color("icon_disabled");
+    } else if (is_pressed) {
+      fill = th.color("button_pressed");
+    } else if (b.active) {
+      fill = th.color("button_active");
+      icon = th.color("icon_active");
+    }
+    m_draw.rects.push_back({b.min, b.max, corner, fill, th.color("button_border"), border});
+    const glm::vec2 inset = 0.2f * (b.max - b.min);
+    add_icon(b.icon, b.min + inset, b.max - inset, icon, th.line("icon") * k);
+  };
+  for (std::size_t i = 0; i < m_buttons.size(); ++i) draw_button(m_buttons[i], pressed(Target::button, int(i)));
+  draw_button(m_play, pressed(Target::play, -1));
+
+  // Track, ticks, events, current time.
+  const TimelineSpec& tl = m_layout.timeline;
+  const float cy = 0.5f * (m_bar_min.y + m_bar_max.y);
+  const float x0 = m_track_min.x, x1 = m_track_max.x;
+  m_draw.lines.push_back({{{x0, cy}, {x1, cy}}, th.line("track") * k, th.color("track"), false});
+  const double dur = duration();
+  const double px_per_s = double(x1 - x0) / dur;
+  double tick = kTickSteps[std::size(kTickSteps) - 1];
+  for (double s : kTickSteps)
+    if (s * px_per_s >= double(tl.tick_min_spacing_mm * k)) {
+      tick = s;
+      break;
+    }
+  const float half_tick = 0.5f * tl.tick_mm * k;
+  for (int i = 0; i * tick <= dur + 1e-9 && i < 1000; ++i) {
+    const float x = x_at(i * tick);
+    const float h = (i % 5 == 0) ? 2.0f * half_tick : half_tick;  // every fifth tick is longer
+    m_draw.lines.push_back({{{x, cy - h}, {x, cy + h}}, th.line("tick") * k, th.color("tick"), false});
+  }
+  for (double t : m_state.event_times)
+    if (std::isfinite(t)) m_draw.lines.push_back({{{x_at(t), cy}}, tl.marker_mm * k, th.color("event_marker"), false});
+  const float pad = tl.padding_mm * k;
+  const float xt = x_at(m_state.time);
+  m_draw.lines.push_back({{{xt, m_bar_min.y + pad}, {xt, m_bar_max.y - pad}}, th.line("time_marker") * k,
+                          th.color("time_marker"), false});
+  m_draw.lines.push_back({{{xt, cy}}, 0.8f * tl.marker_mm * k, th.color("time_marker"), false});
+  if (m_state.progress && std::isfinite(*m_state.progress)) {
+    const float f = std::clamp(*m_state.progress, 0.0f, 1.0f);
+    const float y = m_bar_min.y + 0.5f * pad;
+    m_draw.lines.push_back({{{x0, y}, {x0 + f * (x1 - x0), y}}, 0.6f * pad, th.color("progress"), false});
+  }
+}
+
+const DrawList& Ui::draw_list() {
+  if (m_dirty) {
+    rebuild_draw_list();
+    m_dirty = false;
+  }
+  return m_draw;
+}
+
+}  // namespace bs::ui

@@ -1,0 +1,125 @@
+#pragma once
+// Touch widgets of the kiosk: the toolbox on the left (one button per tool, undo / redo /
+// clear, the category picker) and the timeline bar at the bottom (play/pause, a track
+// with time ticks, event markers and the current time marker). GL-free: it turns
+// pointer events into ActionEvents and produces a DrawList the renderer draws.
+//
+// Everything is laid out from data (ui/layout.json, ui/theme.json, ui/icons.json; see
+// ui/ui_spec.hpp) in millimetres, converted with px_per_mm. The default metric treats
+// the view as the kiosk's table, whatever its pixel count: px_per_mm =
+// width_px / table_width_mm (531.4 mm, a 24" 16:9 panel). When the toolbox does not fit
+// the height, it gets more columns; buttons never shrink below min_touch_mm.
+//
+// Input: a `down` inside a widget (a button, a panel, the timeline bar) starts a UI
+// capture for that pointer id: its moves and its up/cancel belong to the UI too
+// (wants() says so), so a finger that slides off a button never draws on the canvas.
+//   button:  the action fires on `up` inside the same button (slide off to abort);
+//            disabled (unimplemented) tools swallow the tap and fire nothing.
+//   track:   down and every move fire "timeline.seek" with the time under the finger.
+// Several pointers may be captured at once (multi-touch).
+#include <cstdint>
+#include <expected>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "input/pointer_event.hpp"
+#include "ui/draw_list.hpp"
+#include "ui/ui_spec.hpp"
+
+namespace bs::ui {
+
+struct UiState {
+  std::string active_tool;       // action name, e.g. "tool.ink"
+  std::string category;          // e.g. "vessel"
+  bool playing = false;
+  double time = 0.0;             // seconds
+  double duration = 0.0;         // seconds; <= 0 uses the layout's default_duration_s
+  std::vector<double> event_times;
+  // Tool actions that do something; other tool.* buttons are shown greyed. Empty means
+  // every tool is available.
+  std::vector<std::string> implemented_tools;
+  // A long computation in progress (meshing, synthesis), shown as a bar; nullopt: none.
+  std::optional<float> progress;
+  bool operator==(const UiState&) const = default;
+};
+
+struct ButtonView {
+  std::string action;
+  std::string value;
+  std::string icon;
+  glm::vec2 min{0.0f}, max{0.0f};  // hit rect, px
+  bool enabled = true;
+  bool active = false;
+};
+
+class Ui {
+public:
+  Ui();  // built-in layout, theme and icons
+
+  // Replaces the layout and theme by these files (icons stay built in). On failure
+  // nothing changes, and the message names the file and the reason.
+  std::expected<void, std::string> load(const std::string& layout_path, const std::string& theme_path);
+
+  void layout(glm::ivec2 view_px);
+  // Overrides the table metric (e.g. a display that reports its real size); <= 0 restores it.
+  void set_px_per_mm(float px_per_mm);
+  float px_per_mm() const { return m_px_per_mm; }
+  // Whether the toolbox and the timeline fit the view without overlapping.
+  bool fits() const { return m_fits; }
+
+  bool wants(const PointerEvent& e);
+  std::optional<ActionEvent> handle(const PointerEvent& e);
+
+  void set_state(const UiState& state);
+  const UiState& state() const { return m_state; }
+  const DrawList& draw_list();
+
+  // Geometry, for tests and for tools that must avoid the widgets.
+  const std::vector<ButtonView>& buttons() const { return m_buttons; }
+  const ButtonView& play_button() const { return m_play; }
+  glm::vec2 track_min() const { return m_track_min; }
+  glm::vec2 track_max() const { return m_track_max; }
+  double time_at(float x_px) const;  // seconds at a track x position
+  float x_at(double seconds) const;  // track x position of a time
+  double duration() const;
+
+private:
+  enum class Target : std::uint8_t { none, button, play, track, panel };
+  struct Capture {
+    std::int32_t id = 0;
+    Target target = Target::none;
+    int button = -1;
+    bool inside = false;
+  };
+
+  void relayout();
+  void rebuild_draw_list();
+  Target hit(glm::vec2 px, int& button) const;
+  Capture* find_capture(std::int32_t id);
+  ActionEvent seek_event(glm::vec2 px, double time) const;
+  void add_icon(const std::string& name, glm::vec2 min, glm::vec2 max, glm::vec4 color, float width);
+
+  LayoutSpec m_layout;
+  ThemeSpec m_theme;
+  IconSet m_icons;
+  glm::ivec2 m_view{1280, 800};
+  float m_px_per_mm_override = 0.0f;
+  float m_px_per_mm = 1.0f;
+  bool m_fits = true;
+  UiState m_state;
+
+  std::vector<ButtonView> m_buttons;
+  ButtonView m_play;
+  glm::vec2 m_toolbox_min{0.0f}, m_toolbox_max{0.0f};
+  glm::vec2 m_bar_min{0.0f}, m_bar_max{0.0f};
+  glm::vec2 m_track_min{0.0f}, m_track_max{0.0f};
+
+  std::vector<Capture> m_captures;
+  DrawList m_draw;
+  bool m_dirty = true;
+};
+
+}  // namespace bs::ui

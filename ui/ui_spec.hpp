@@ -1,0 +1,93 @@
+#pragma once
+// The UI as data: the layout (ui/layout.json), the theme (ui/theme.json) and the icons
+// (ui/icons.json), parsed and checked. Sizes are millimetres on the table; colours are
+// "#rrggbb" or "#rrggbbaa" (sRGB). Icons are polylines in a unit box, y down.
+//
+// layout.json
+//   { "format": "bio-sketch-layout", "version": 1,
+//     "table_width_mm": 531.4,                 // physical width of the view (metric)
+//     "min_touch_mm": 10,                      // every button must be at least this
+//     "toolbox": { "margin_mm", "padding_mm", "button_mm", "gap_mm", "group_gap_mm",
+//                  "corner_mm", "columns",
+//                  "groups": [ { "name": "...", "buttons": [
+//                      { "action": "tool.ink", "value": "", "icon": "ink" }, ... ] } ] },
+//     "timeline": { "height_mm", "margin_mm", "padding_mm", "button_mm", "corner_mm",
+//                   "tick_min_spacing_mm", "tick_mm", "marker_mm",
+//                   "default_duration_s" } }
+// theme.json
+//   { "format": "bio-sketch-theme", "version": 1,
+//     "colors": { name: "#rrggbb[aa]", ... }, "line_mm": { name: mm, ... } }
+//   colour names: panel panel_border button button_border button_active button_pressed
+//                 button_disabled icon icon_active icon_disabled track tick event_marker
+//                 time_marker progress
+//   line names: border icon track tick marker time_marker
+// icons.json
+//   { "format": "bio-sketch-icons", "version": 1,
+//     "icons": { name: [ {"line": [[x,y],...], "closed": false} | {"circle": [cx,cy,r]} ] } }
+#include <expected>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+namespace bs::ui {
+
+struct ButtonSpec {
+  std::string action;
+  std::string value;
+  std::string icon;
+};
+
+struct GroupSpec {
+  std::string name;
+  std::vector<ButtonSpec> buttons;
+};
+
+struct ToolboxSpec {
+  float margin_mm = 5.0f, padding_mm = 2.5f, button_mm = 13.0f, gap_mm = 2.0f, group_gap_mm = 4.0f;
+  float corner_mm = 2.5f;
+  int columns = 2;
+  std::vector<GroupSpec> groups;
+};
+
+struct TimelineSpec {
+  float height_mm = 17.0f, margin_mm = 5.0f, padding_mm = 2.0f, button_mm = 13.0f, corner_mm = 2.5f;
+  float tick_min_spacing_mm = 14.0f, tick_mm = 2.5f, marker_mm = 3.5f;
+  double default_duration_s = 10.0;
+};
+
+struct LayoutSpec {
+  float table_width_mm = 531.4f;
+  float min_touch_mm = 10.0f;
+  ToolboxSpec toolbox;
+  TimelineSpec timeline;
+};
+
+struct ThemeSpec {
+  std::map<std::string, glm::vec4, std::less<>> colors;
+  std::map<std::string, float, std::less<>> line_mm;
+  glm::vec4 color(std::string_view name) const;  // magenta when missing (visible, not fatal)
+  float line(std::string_view name) const;       // 0.5 mm when missing
+};
+
+struct IconPolyline {
+  std::vector<glm::vec2> points;  // unit box [0,1]^2, y down
+  bool closed = false;
+};
+using IconSet = std::map<std::string, std::vector<IconPolyline>, std::less<>>;
+
+// `origin` names the file in messages ("ui/layout.json"). Errors read
+// "<origin>: <json path>: <reason>".
+std::expected<LayoutSpec, std::string> parse_layout(std::string_view json_text, std::string_view origin);
+std::expected<ThemeSpec, std::string> parse_theme(std::string_view json_text, std::string_view origin);
+std::expected<IconSet, std::string> parse_icons(std::string_view json_text, std::string_view origin);
+
+// The copies of ui/layout.json, theme.json and icons.json built into the binary.
+const LayoutSpec& builtin_layout();
+const ThemeSpec& builtin_theme();
+const IconSet& builtin_icons();
+
+}  // namespace bs::ui
