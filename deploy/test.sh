@@ -13,6 +13,12 @@ export MESA_SHADER_CACHE_DIR="$PWD/build/mesa-shader-cache"
 mkdir -p "$MESA_SHADER_CACHE_DIR"
 export MESA_GLES_VERSION_OVERRIDE=3.0
 
+# The Khronos glTF validator (npm package pinned in tests/scene/package.json) checks our
+# exports; without Node.js or the registry its test reports itself skipped, never passed.
+if [ -f tests/scene/package.json ]; then
+  (cd tests/scene && npm ci --silent --no-audit --no-fund) || echo "test: npm could not install the glTF validator; its test will be skipped"
+fi
+
 echo "== core-only build (no GL) =="
 cmake -S . -B build/core-only -DBIOSKETCH_CORE_ONLY=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/core-only -j"$jobs"
@@ -26,9 +32,6 @@ fi
 ctest --test-dir build/core-only --output-on-failure -j"$jobs"
 
 echo "== full build =="
-if [ -f tests/scene/package.json ]; then
-  (cd tests/scene && npm ci --silent --no-audit --no-fund) || echo "test: npm could not install the glTF validator; its test will be skipped"
-fi
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build/release -j"$jobs"
 ctest --test-dir build/release --output-on-failure -j"$jobs"

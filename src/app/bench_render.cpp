@@ -32,7 +32,7 @@ std::shared_ptr<HeadlessCanvas> make_canvas(glm::ivec2 size, const std::filesyst
   if (auto r = c->target.create(size.x, size.y); !r) throw std::runtime_error(r.error());
   c->target.bind();
   c->size = size;
-  c->session = std::make_unique<Session>(size);
+  c->session = std::make_unique<Session>(size, true);
   auto trace = load_trace(trace_path);
   if (!trace) throw std::runtime_error(trace.error().message());
   c->session->start_replay(std::move(*trace));

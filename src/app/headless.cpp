@@ -50,7 +50,7 @@ int run_headless(const Options& o) {
     return 1;
   }
 
-  Session session(size);
+  Session session(size, true);
   if (!o.record.empty()) session.start_recording(o.record);
   if (trace) session.start_replay(std::move(*trace));
 
@@ -84,6 +84,7 @@ int run_headless(const Options& o) {
     log::info("screenshot written to " + o.screenshot);
   }
   if (written) log::info(std::to_string(written) + " frames written to " + o.frames);
+  if (!o.export_gltf.empty() && !session.export_gltf(o.export_gltf)) return 1;
   if (auto err = session.finish_recording()) {
     log::error(*err);
     return 1;

@@ -52,7 +52,7 @@ int run_live(const Options& o) {
     return 1;
   }
 
-  Session session(win.drawable_size());
+  Session session(win.drawable_size(), false);
   if (!o.record.empty()) session.start_recording(o.record);
   if (trace) session.start_replay(std::move(*trace));
 
@@ -70,6 +70,7 @@ int run_live(const Options& o) {
   Watchdog watchdog;
   bool ready_sent = false;
   bool quit = false;
+  bool exported = false;
   double accumulator = 0;
   double last = wall_seconds();
   while (!quit) {
@@ -115,6 +116,10 @@ int run_live(const Options& o) {
     }
     watchdog.feed(now);
 
+    if (session.replay_active() && session.replay_finished() && !o.export_gltf.empty() && !exported) {
+      exported = true;
+      if (!session.export_gltf(o.export_gltf)) return 1;
+    }
     if (session.replay_active() && session.replay_finished() && !o.screenshot.empty()) {
       // The frame after the replay ends, drawn again offscreen at the window's size.
       OffscreenTarget target;

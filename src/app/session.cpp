@@ -5,7 +5,8 @@
 
 namespace bs::app {
 
-Session::Session(glm::ivec2 view_px) : m_view(view_px) {
+Session::Session(glm::ivec2 view_px, bool synchronous_geometry)
+    : m_view(view_px), m_editor(synchronous_geometry) {
   // The data files are optional: a kiosk with a broken layout keeps the built-in one.
   const auto layout = ui_path("layout.json"), theme = ui_path("theme.json");
   if (std::filesystem::exists(layout)) {
@@ -47,6 +48,15 @@ std::optional<std::string> Session::finish_recording() {
   if (!r) return "cannot save the recording " + m_record_path + ": " + r.error();
   log::info("recording written to " + m_record_path);
   return std::nullopt;
+}
+
+bool Session::export_gltf(const std::string& path) {
+  if (auto r = m_editor.export_gltf(path); !r) {
+    log::error("glTF export to " + path + " failed: " + r.error());
+    return false;
+  }
+  log::info("scene exported to " + path);
+  return true;
 }
 
 void Session::apply_to_core(const InputEvent& e) {
@@ -96,7 +106,7 @@ void Session::feed_trace(const InputEvent& e) {
 void Session::step() {
   if (m_player)
     for (const auto& e : m_player->due(now())) feed_trace(e);
-  m_editor.step(kSimStep);
+  m_editor.step(now(), kSimStep);
   if (m_recorder) m_recorder->maybe_flush(now());
   m_clock.advance();
 }

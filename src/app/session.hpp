@@ -22,7 +22,8 @@ namespace bs::app {
 
 class Session {
 public:
-  explicit Session(glm::ivec2 view_px);
+  // synchronous_geometry: see Editor (true for headless replay, false for the live kiosk).
+  Session(glm::ivec2 view_px, bool synchronous_geometry);
 
   // Live input from a device, stamped with the simulation time at which it is applied.
   // Pointer events go through palm rejection and UI hit testing first.
@@ -51,6 +52,10 @@ public:
   // Writes the recording (atomically). Returns an error message on failure.
   std::optional<std::string> finish_recording();
 
+  // Exports the scene (all meshes finished first) to binary glTF; logs and returns false
+  // on failure.
+  bool export_gltf(const std::string& path);
+
   void resize(glm::ivec2 view_px);
   glm::ivec2 view() const { return m_view; }
 
@@ -61,8 +66,8 @@ public:
   void sync_ui();
 
   // Simulated seconds after the last trace event before a replay counts as ended, so
-  // that what the last events started (a pen lift that commits) has happened.
-  static constexpr double kReplayTail = 0.5;
+  // that what the last events started (a pen lift that commits a region) has happened.
+  static constexpr double kReplayTail = 1.0;  // > BrushTool::kCommitDelay
 
 private:
   void route_pointer(const PointerEvent& p, bool through_ui);

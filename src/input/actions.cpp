@@ -36,6 +36,9 @@ constexpr std::array kActions = {
     ActionInfo{"shape.category", A::required, K::choice, kCategories, -1e308, false,
                "Sets the category of the shape being made (and of the selected one)."},
     plain("shape.commit", "Finishes the shape being sketched and builds its 3D geometry."),
+    ActionInfo{"shape.import", A::required, K::text, {}, -1e308, false,
+               "Imports a glTF/GLB mesh as a shape of the current category, centred on the camera target; the value "
+               "is a path, or a name under content/assets/ (e.g. \"bacterium.glb\")."},
     plain("shape.select", "Selects the shape under the last pointer position, or clears the selection when there is none."),
     plain("edit.undo", "Undoes the last scene command."),
     plain("edit.redo", "Redoes the last undone scene command."),
@@ -58,7 +61,7 @@ constexpr std::array kActions = {
     ActionInfo{"camera.pan", A::required, K::number_pair, {}, -1e308, false,
                "Pans the camera by \"dx dy\", in view-width units of pointer motion."},
     ActionInfo{"scene.export_gltf", A::optional, K::text, {}, -1e308, false,
-               "Exports the scene as glTF 2.0; the value is the output path (default: the kiosk's export folder)."},
+               "Exports the scene as glTF 2.0; the value is the output path (default: out/biosketch-scene.glb)."},
     ActionInfo{"scene.save", A::optional, K::text, {}, -1e308, false,
                "Saves the scene document; the value is a path (default: the current document)."},
     ActionInfo{"scene.load", A::optional, K::text, {}, -1e308, false,

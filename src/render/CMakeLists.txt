@@ -11,6 +11,14 @@ set(BS_SHADER_FILES
   ink.frag
   ui_rect.vert
   ui_rect.frag
+  shape.vert
+  shape.frag
+  shape_exp1.frag
+  shape_exp2.frag
+  region_stamp.vert
+  region_stamp.frag
+  region_composite.vert
+  region_composite.frag
 )
 bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
   ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
@@ -20,10 +28,13 @@ add_library(bs_render
   gl_program.cpp
   ink_batch.cpp
   renderer.cpp
+  shape_pass.cpp
+  region_preview.cpp
   offscreen_target.cpp
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}
 )
+# bs_scene for Camera, bs_mesh for TriMesh (both GL-free).
 target_link_libraries(bs_render
-  PUBLIC bs_core bs_sketch bs_ui PkgConfig::GLES
+  PUBLIC bs_core bs_sketch bs_mesh bs_scene bs_ui PkgConfig::GLES
   PRIVATE PkgConfig::STB)

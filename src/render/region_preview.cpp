@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
+
 #include "sketch/stroke_ribbon.hpp"
 
 namespace bs {

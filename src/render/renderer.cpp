@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "scene/camera.hpp"
+
 namespace bs {
 namespace {
+
+// The base colour of shaders/paper.frag (display-encoded): the shapes' paper grain is the
+// paper texture divided by it.
+constexpr glm::vec3 kPaperBase{0.957f, 0.937f, 0.890f};
 
 struct RectInstance {
   float rect[4];
@@ -40,6 +46,7 @@ Renderer::~Renderer() {
   if (m_paper_tex) glDeleteTextures(1, &m_paper_tex);
   if (m_sheet_fbo) glDeleteFramebuffers(1, &m_sheet_fbo);
   if (m_sheet_tex) glDeleteTextures(1, &m_sheet_tex);
+  if (m_sheet_depth) glDeleteRenderbuffers(1, &m_sheet_depth);
 }
 
 std::expected<void, std::string> Renderer::init() {
@@ -61,6 +68,8 @@ std::expected<void, std::string> Renderer::init() {
   m_blit = std::move(*blit);
   m_ink = std::move(*ink);
   m_rect = std::move(*rect);
+  if (auto r = m_shapes.init(); !r) return std::unexpected(r.error());
+  if (auto r = m_region.init(); !r) return std::unexpected(r.error());
   m_paper_size = m_paper.uniform("u_size");
   m_paper_seed = m_paper.uniform("u_seed");
   m_blit_texture = m_blit.uniform("u_texture");
@@ -185,6 +194,8 @@ void Renderer::ensure_sheet(glm::ivec2 size) {
   if (m_sheet_tex && size == m_sheet_size_px) return;
   if (m_sheet_fbo) glDeleteFramebuffers(1, &m_sheet_fbo);
   if (m_sheet_tex) glDeleteTextures(1, &m_sheet_tex);
+  if (m_sheet_depth) glDeleteRenderbuffers(1, &m_sheet_depth);
+  m_sheet_depth = 0;
   glGenTextures(1, &m_sheet_tex);
   glBindTexture(GL_TEXTURE_2D, m_sheet_tex);
   glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, size.x, size.y);
@@ -229,6 +240,35 @@ void Renderer::copy_to(GLuint src_fbo, GLuint src_tex, GLint target_fbo) {
   glBindVertexArray(0);
 }
 
+void Renderer::ensure_sheet_depth() {
+  if (m_sheet_depth) return;
+  glGenRenderbuffers(1, &m_sheet_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, m_sheet_depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, m_sheet_size_px.x, m_sheet_size_px.y);
+  glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_sheet_depth);
+}
+
+bool Renderer::shapes_changed(const FrameInput& in) {
+  std::vector<ShapeKey> keys;
+  glm::mat4 view{0.0f}, projection{0.0f};
+  if (in.camera) {
+    view = in.camera->view_matrix();
+    projection = in.camera->projection_matrix();
+    keys.reserve(in.shapes.size());
+    for (const ShapeDraw& s : in.shapes)
+      if (s.mesh && !s.mesh->empty())
+        keys.push_back({s.id, s.mesh_revision, s.mesh, s.color, s.highlighted, s.model});
+  }
+  // Without shapes the camera does not matter: orbiting an empty scene keeps the sheet.
+  if (keys.empty()) view = projection = glm::mat4(0.0f);
+  const bool changed = keys != m_shape_keys || view != m_view_key || projection != m_projection_key;
+  m_shape_keys = std::move(keys);
+  m_view_key = view;
+  m_projection_key = projection;
+  return changed;
+}
+
 void Renderer::sync_ui(const ui::DrawList& list) {
   if (&list == m_ui_list && list.revision == m_ui_revision) return;
   m_ui_list = &list;
@@ -259,6 +299,7 @@ void Renderer::sync_ui(const ui::DrawList& list) {
 
 void Renderer::draw(const FrameInput& in) {
   m_stats = RenderStats{};
+  m_shapes.reset_frame_stats();
   if (!m_ready || in.size.x < 1 || in.size.y < 1) return;
   GLint target = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -273,6 +314,8 @@ void Renderer::draw(const FrameInput& in) {
   ensure_paper(in.size, in.paper_seed, target);
   ensure_sheet(in.size);
   if (m_stats.paper_rendered) m_sheet_valid = false;
+  m_shapes.sync(in.shapes);
+  if (shapes_changed(in)) m_sheet_valid = false;
   glViewport(0, 0, in.size.x, in.size.y);
 
   if (auto dirty = m_batch.sync(in.ink, view)) {
@@ -287,6 +330,14 @@ void Renderer::draw(const FrameInput& in) {
     m_sheet_indices = 0;
     m_sheet_valid = true;
     m_stats.sheet_rebaked = true;
+    if (!m_shape_keys.empty()) {
+      ensure_sheet_depth();
+      glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
+      glDepthMask(GL_TRUE);
+      glClear(GL_DEPTH_BUFFER_BIT);
+      m_shapes.draw(in.shapes, *in.camera, m_paper_tex, kPaperBase);
+      m_stats.shapes_rendered = true;
+    }
   }
   // Straight alpha for colour; alpha accumulates coverage so a read-back image is opaque.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -308,6 +359,12 @@ void Renderer::draw(const FrameInput& in) {
     upload(m_live_buf, m_scratch, 0, 0);
     draw_mesh(m_live_buf, view);
   }
+
+  m_region.draw(in.region_preview, in.region_aspect, in.region_color, in.size, target);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  m_stats.region = m_region.stats();
+  m_stats.shapes = m_shapes.stats();
 
   if (in.ui) {
     sync_ui(*in.ui);

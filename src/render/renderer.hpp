@@ -9,8 +9,19 @@
 // the buffers. Each frame copies the sheet (a framebuffer blit, a memcpy on llvmpipe),
 // then draws the live strokes (re-tessellated and streamed every frame) and the UI
 // (re-uploaded when the draw list's revision changes). Straight-alpha blending, no
-// depth test; baking draws exactly what drawing directly would, pixel for pixel. Every GL object is created in init() or lazily in draw(), and freed in
-// the destructor: call all three on the render thread, with the context current.
+// depth test; baking draws exactly what drawing directly would, pixel for pixel.
+//
+// Layers, bottom to top: paper, 3D shapes (render/shape_pass.hpp), finished ink (annotation,
+// always over the shapes), live ink, the region being painted (render/region_preview.hpp),
+// UI. The sheet holds the first three: paper + shapes + finished ink. It is re-baked when
+// the shapes' picture changes (camera, shape list, revisions, colours, highlight, model
+// matrices); appended ink still goes straight onto it. So a still 3D scene costs a sheet
+// copy per frame, like an ink-only one, while the pen paints or writes over it; a moving
+// one pays the shapes and the finished ink (no full-screen pass is added). With no shapes
+// the frame is exactly the ink-only path (no depth buffer, no 3D state).
+//
+// Every GL object is created in init() or lazily in draw(), and freed in the destructor:
+// call all three on the render thread, with the context current.
 // GLES 3.0 only (runs under MESA_GLES_VERSION_OVERRIDE=3.0).
 #include <cstdint>
 #include <expected>
@@ -18,10 +29,15 @@
 #include <string>
 
 #include <GLES3/gl3.h>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include "render/gl_program.hpp"
 #include "render/ink_batch.hpp"
+#include "render/region_preview.hpp"
+#include "render/shape_pass.hpp"
+#include "sketch/brush_region.hpp"
 #include "sketch/stroke.hpp"
 #include "ui/draw_list.hpp"
 
@@ -33,6 +49,18 @@ struct FrameInput {
   std::span<const Stroke> live_ink;      // strokes being drawn now
   const ui::DrawList* ui = nullptr;      // drawn on top; null: no UI
   std::uint32_t paper_seed = 1;
+
+  // 3D: null camera, no 3D pass (the shapes' GPU meshes are still synced: uploads of new
+  // revisions and frees of vanished ids happen either way). camera->aspect must be the
+  // view's width / height.
+  const Camera* camera = nullptr;
+  std::span<const ShapeDraw> shapes;  // any order; ids unique
+
+  // The brush region being painted (empty: none): stamps in order, centres and radii in
+  // view-height units (u = x_norm * region_aspect, v = y_norm).
+  std::span<const BrushStamp> region_preview;
+  float region_aspect = 0.0f;                      // <= 0: size.x / size.y
+  glm::vec4 region_color{0.8f, 0.3f, 0.3f, 0.35f};  // linear RGB of the category, a = wash opacity
 };
 
 struct RenderStats {
@@ -42,6 +70,9 @@ struct RenderStats {
   bool paper_rendered = false;          // the paper texture was (re)made this frame
   bool sheet_rebaked = false;           // paper + all finished ink re-drawn into the sheet
   std::size_t triangles_baked = 0;      // finished-ink triangles drawn into the sheet this frame
+  bool shapes_rendered = false;         // the 3D pass ran this frame (else the sheet had them)
+  ShapePassStats shapes;                // uploads, frees, triangles drawn, ...
+  RegionPreviewStats region;
 };
 
 class Renderer {
@@ -73,6 +104,9 @@ private:
   // Copies a colour texture (with its framebuffer) of the view's size onto the target.
   void copy_to(GLuint src_fbo, GLuint src_tex, GLint target_fbo);
   void sync_ui(const ui::DrawList& list);
+  // True when the shapes' picture differs from the one baked into the sheet.
+  bool shapes_changed(const FrameInput& in);
+  void ensure_sheet_depth();
 
   bool m_ready = false;
   GlProgram m_paper, m_blit, m_ink, m_rect;
@@ -88,6 +122,22 @@ private:
   glm::ivec2 m_sheet_size_px{0};
   bool m_sheet_valid = false;
   std::size_t m_sheet_indices = 0;  // finished-ink indices already baked into the sheet
+  GLuint m_sheet_depth = 0;         // depth renderbuffer of the sheet, made with the first shape
+
+  // What the sheet's shapes were drawn from.
+  struct ShapeKey {
+    std::uint32_t id;
+    std::uint64_t revision;
+    const TriMesh* mesh;
+    glm::vec4 color;
+    bool highlighted;
+    glm::mat4 model;
+    bool operator==(const ShapeKey&) const = default;
+  };
+  std::vector<ShapeKey> m_shape_keys;
+  glm::mat4 m_view_key{0.0f}, m_projection_key{0.0f};
+  ShapePass m_shapes;
+  RegionPreview m_region;
 
   InkBatch m_batch;
   MeshBuffers m_ink_buf, m_live_buf, m_ui_line_buf;

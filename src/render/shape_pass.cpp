@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -58,7 +59,7 @@ ShapePass::~ShapePass() {
 
 std::expected<void, std::string> ShapePass::init() {
   if (m_ready) return {};
-  auto p = GlProgram::build("shape.vert", "shape.frag");
+  auto p = GlProgram::build("shape.vert", std::getenv("BS_FRAG") ? std::getenv("BS_FRAG") : "shape.frag");
   if (!p) return std::unexpected(p.error());
   m_program = std::move(*p);
   m_u_model_view = m_program.uniform("u_model_view");

@@ -8,6 +8,8 @@ add_library(bs_scene
   shape_placement.cpp
   shape_geometry.cpp
   geometry_service.cpp
+  scene_export.cpp
+  asset_library.cpp
 )
 # Shapes: brush regions -> skeletons -> SCALIS fields -> meshes.
 target_link_libraries(bs_scene PUBLIC bs_sketch bs_implicit bs_mesh)

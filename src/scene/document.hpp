@@ -5,12 +5,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "scene/shape.hpp"
 #include "sketch/stroke.hpp"
 
 namespace bs {
 
 struct Document {
-  std::vector<Stroke> ink;  // finished ink strokes, in drawing order
+  std::vector<Stroke> ink;     // finished ink strokes, in drawing order
+  std::vector<Shape> shapes;   // painted shapes, in creation order
+  std::uint32_t next_shape_id = 1;
   std::uint64_t revision = 0;
 };
 

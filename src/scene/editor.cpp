@@ -1,9 +1,14 @@
 #include "scene/editor.hpp"
 
 #include <cmath>
+
+#include <glm/geometric.hpp>
 #include <string>
 
 #include "core/log.hpp"
+#include "scene/geometry_service.hpp"
+#include "scene/scene_export.hpp"
+#include "scene/shape_placement.hpp"
 
 namespace bs {
 
@@ -18,7 +23,7 @@ struct ToolEntry {
 // Tools that later capabilities fill in still select (so the toolbox highlights them),
 // but ignore canvas input until they exist.
 constexpr ToolEntry kTools[] = {
-    {Tool::ink, "ink", true},        {Tool::brush, "brush", false},     {Tool::eraser, "eraser", true},
+    {Tool::ink, "ink", true},        {Tool::brush, "brush", true},     {Tool::eraser, "eraser", true},
     {Tool::texture, "texture", false}, {Tool::arrow, "arrow", false},   {Tool::flow, "flow", false},
     {Tool::gradient, "gradient", false}, {Tool::cut, "cut", false},     {Tool::cells, "cells", false},
     {Tool::navigate, "navigate", false},
@@ -57,7 +62,134 @@ bool tool_is_implemented(Tool t) {
   return false;
 }
 
-Editor::Editor() = default;
+Editor::Editor(bool synchronous_geometry)
+    : m_geometry(std::make_unique<GeometryService>([] {
+        GeometryServiceSettings g;
+        g.polygonizer_threads = 2;  // the meshing job may use both cores in bursts
+        return g;
+      }())),
+      m_synchronous_geometry(synchronous_geometry) {}
+
+Editor::~Editor() = default;
+
+void Editor::wait_for_geometry() {
+  m_geometry->wait_idle();
+  m_geometry->collect();
+}
+
+const TriMesh* Editor::shape_mesh(std::uint32_t id) const {
+  if (auto it = m_asset_meshes.find(id); it != m_asset_meshes.end()) return &it->second.mesh;
+  return m_geometry->mesh(id);
+}
+
+std::uint64_t Editor::shape_mesh_revision(std::uint32_t id) const {
+  if (auto it = m_asset_meshes.find(id); it != m_asset_meshes.end()) return it->second.mesh_revision;
+  return m_geometry->mesh_revision(id);
+}
+
+std::expected<void, std::string> Editor::export_gltf(const std::string& path) {
+  wait_for_geometry();
+  return export_scene_glb(path, m_doc, [this](std::uint32_t id) { return shape_mesh(id); });
+}
+
+void Editor::sync_assets() {
+  std::map<std::uint32_t, AssetMesh> next;
+  for (const auto& shape : m_doc.shapes) {
+    if (shape.asset.empty()) continue;
+    if (auto it = m_asset_meshes.find(shape.id); it != m_asset_meshes.end() && it->second.shape_revision == shape.revision) {
+      next[shape.id] = std::move(it->second);
+      continue;
+    }
+    // Files were checked when imported; one that has since gone bad leaves the shape empty.
+    auto mesh = m_assets.get(shape.asset);
+    if (!mesh) {
+      log::error("imported shape " + std::to_string(shape.id) + ": " + mesh.error());
+      continue;
+    }
+    next[shape.id] = AssetMesh{shape.revision, m_next_asset_revision++, translated(**mesh, shape.asset_offset)};
+  }
+  m_asset_meshes = std::move(next);
+}
+
+bool Editor::import_asset(const std::string& name) {
+  const auto path = AssetLibrary::resolve(name);
+  auto mesh = m_assets.get(path);
+  if (!mesh) {
+    // Refused files change nothing: no shape, no undo step.
+    log::error("shape.import: " + mesh.error());
+    return false;
+  }
+  begin_edit();
+  Shape shape;
+  shape.id = m_doc.next_shape_id++;
+  shape.category = m_category;
+  shape.color = category_info(m_category).color;
+  shape.asset = path.string();
+  shape.asset_offset = m_camera.target;
+  shape.revision = 1;
+  m_doc.shapes.push_back(std::move(shape));
+  ++m_doc.revision;
+  sync_geometry();
+  return true;
+}
+
+void Editor::sync_geometry() {
+  sync_assets();
+  m_geometry->sync(m_doc.shapes);
+  if (m_synchronous_geometry) m_geometry->wait_idle();
+  m_geometry->collect();
+}
+
+void Editor::commit_region(const CommittedRegion& c) {
+  // A region blends only into a shape of the category being painted (a vessel grows by
+  // more vessel). Over a shape of another category it makes a new shape nested inside,
+  // in the plane through that shape's middle: cells painted over a vessel sit in the
+  // vessel, as in the paper's container exemplars.
+  std::vector<PlacementTarget> same, other;
+  for (const auto& shape : m_doc.shapes)
+    (shape.category == m_category ? same : other).push_back({shape.id, m_geometry->field(shape.id)});
+  // A region that starts over a shape and reaches out of it (a branch painted from a new
+  // viewpoint) is mostly over empty space: a few hits are enough to mean "extend this".
+  PlacementSettings extend;
+  extend.min_hit_fraction = kMinExtendHitFraction;
+  Placement placed = place_region(c.region, c.aspect, m_camera, same, extend);
+  if (!placed.extend_shape_id) {
+    const Placement over = place_region(c.region, c.aspect, m_camera, other);
+    if (over.extend_shape_id) {
+      const Field* host = m_geometry->field(*over.extend_shape_id);
+      const float depth = glm::dot(host->bounds().center() - m_camera.eye(), m_camera.forward());
+      Camera at_host = m_camera;
+      at_host.target = m_camera.eye() + m_camera.forward() * depth;
+      at_host.distance = depth;
+      if (depth > 0) placed = place_region(c.region, c.aspect, at_host, {});
+    }
+  }
+  begin_edit();
+  Shape* target = nullptr;
+  if (placed.extend_shape_id)
+    for (auto& shape : m_doc.shapes)
+      if (shape.id == *placed.extend_shape_id) target = &shape;
+  if (!target) {
+    Shape shape;
+    shape.id = m_doc.next_shape_id++;
+    shape.category = m_category;
+    shape.color = category_info(m_category).color;
+    m_doc.shapes.push_back(std::move(shape));
+    target = &m_doc.shapes.back();
+  }
+  target->parts.push_back(std::move(placed.part));
+  ++target->revision;
+  ++m_doc.revision;
+  // The field is rebuilt now (the next region's placement ray-casts it); the mesh follows.
+  sync_geometry();
+}
+
+void Editor::select_tool(Tool t) {
+  if (m_tool == Tool::brush && t != Tool::brush) m_brush.commit_now();
+  m_tool = t;
+  m_live.clear();
+  if (!tool_is_implemented(t)) log::info(std::string("tool '") + tool_name(t) + "' is not available yet");
+}
 
 void Editor::begin_edit() {
   m_undo.push_back(m_doc);
@@ -98,6 +230,10 @@ void Editor::apply(const PointerEvent& e) {
   // Touch navigates (camera gestures come with the 3D view); only pen and mouse edit.
   if (e.source == PointerSource::touch) return;
 
+  if (m_tool == Tool::brush) {
+    m_brush.apply(e);  // the eraser end carves the live region
+    return;
+  }
   const bool erasing = e.eraser || m_tool == Tool::eraser;
   if (erasing) {
     switch (e.phase) {
@@ -150,7 +286,9 @@ void Editor::apply(const PointerEvent& e) {
 }
 
 void Editor::set_view_aspect(float aspect) {
-  if (std::isfinite(aspect) && aspect > 0) m_camera.aspect = aspect;
+  if (!std::isfinite(aspect) || aspect <= 0) return;
+  m_camera.aspect = aspect;
+  m_brush.set_aspect(aspect);
 }
 
 namespace {
@@ -209,9 +347,23 @@ bool Editor::apply(const ActionEvent& a) {
     return true;
   }
   if (auto t = tool_from_action(a.name)) {
-    m_tool = *t;
-    m_live.clear();
-    if (!tool_is_implemented(*t)) log::info(std::string("tool '") + tool_name(*t) + "' is not available yet");
+    select_tool(*t);
+    return true;
+  }
+  if (a.name == "scene.export_gltf") {
+    // From a kiosk toolbox there is no file dialog: the default name goes to the working
+    // folder (deploy/run.sh runs in the checkout, so it lands next to out/).
+    const std::string path = a.value.empty() ? std::string(kDefaultExportPath) : a.value;
+    if (auto r = export_gltf(path); !r) {
+      log::error("glTF export to " + path + " failed: " + r.error());
+      return false;
+    }
+    log::info("scene exported to " + path);
+    return true;
+  }
+  if (a.name == "shape.import") return import_asset(a.value);
+  if (a.name == "shape.commit") {
+    m_brush.commit_now();
     return true;
   }
   if (a.name == "edit.undo") {
@@ -220,6 +372,7 @@ bool Editor::apply(const ActionEvent& a) {
     m_doc = std::move(m_undo.back());
     m_undo.pop_back();
     m_doc.revision = m_redo.back().revision + 1;
+    sync_geometry();
     return true;
   }
   if (a.name == "edit.redo") {
@@ -228,13 +381,17 @@ bool Editor::apply(const ActionEvent& a) {
     m_doc = std::move(m_redo.back());
     m_redo.pop_back();
     m_doc.revision = m_undo.back().revision + 1;
+    sync_geometry();
     return true;
   }
   if (a.name == "edit.clear") {
-    if (m_doc.ink.empty()) return true;
+    m_brush.discard();
+    if (m_doc.ink.empty() && m_doc.shapes.empty()) return true;
     begin_edit();
     m_doc.ink.clear();
+    m_doc.shapes.clear();
     ++m_doc.revision;
+    sync_geometry();
     return true;
   }
   if (a.name == "timeline.play" || a.name == "mode.play") {
@@ -263,7 +420,14 @@ bool Editor::apply(const ActionEvent& a) {
   return false;
 }
 
-void Editor::step(double dt) {
+void Editor::step(double now, double dt) {
+  m_brush.step(now);
+  while (auto c = m_brush.take_committed()) commit_region(*c);
+  // Meshes finished on the worker since the last step.
+  if (m_geometry->busy() || m_geometry->collect()) {
+    if (m_synchronous_geometry) m_geometry->wait_idle();
+    m_geometry->collect();
+  }
   if (m_playing) m_play_time += dt;
 }
 

@@ -60,12 +60,7 @@ bool same_parts(const std::vector<ShapePart>& a, const std::vector<ShapePart>& b
 }
 
 float target_cell(const Field& f, const GeometryServiceSettings& s) {
-  if (!f.has_positive()) return 0.0f;
-  const glm::vec3 ext = f.bounds().size();
-  const float longest = std::max({ext.x, ext.y, ext.z});
-  const float cpr = s.cells_per_min_radius > 0.0f ? s.cells_per_min_radius : 3.0f;
-  const float along = s.max_cells_along_shape > 0.0f ? s.max_cells_along_shape : 256.0f;
-  return std::max(f.min_radius() / cpr, longest / along);
+  return shape_cell_size(f, s.cells_per_min_radius, s.max_cells_along_shape);
 }
 
 }  // namespace

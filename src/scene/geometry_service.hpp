@@ -21,10 +21,11 @@
 // cache was last brought up to date are passed on, so a cancelled job loses nothing.
 //
 // Lattice (cell size h) per shape, fixed while it stays adequate, since changing it
-// re-meshes everything: h_target = max(min_radius / kCellsPerMinRadius, longest extent /
-// kMaxCellsAlongShape): the thinnest tube gets ~2 * kCellsPerMinRadius cells across, and
-// a huge shape with one tiny radius costs at most ~kMaxCellsAlongShape cells along its
-// longest axis (the polygonizer's own 512-per-axis cap stays a backstop). The current h is
+// re-meshes everything: h_target = shape_cell_size(field, cells_per_min_radius,
+// max_cells_along_shape) (scene/shape_geometry.hpp): a thin tube gets ~2 *
+// cells_per_min_radius cells across, a lone needle tip does not set the lattice, and a
+// huge shape costs at most ~max_cells_along_shape cells along its longest axis (the
+// polygonizer's own 512-per-axis cap stays a backstop). The current h is
 // kept while h_target / 2 <= h <= 1.25 h_target (a new thinner part that needs a finer
 // lattice, or a grown shape that would waste 8x the cells, triggers a full re-mesh).
 //
@@ -55,8 +56,8 @@
 namespace bs {
 
 struct GeometryServiceSettings {
-  float cells_per_min_radius = 3.0f;    // kCellsPerMinRadius
-  float max_cells_along_shape = 256.0f;  // kMaxCellsAlongShape
+  float cells_per_min_radius = kCellsPerRadius;  // per reference radius, see shape_cell_size
+  float max_cells_along_shape = 256.0f;
   unsigned polygonizer_threads = 1;     // threads inside one meshing job
   unsigned pool_threads = 1;            // only when the service owns its pool
 };

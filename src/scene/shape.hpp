@@ -47,6 +47,10 @@ struct Shape {
   ShapeCategory category = ShapeCategory::generic;
   glm::vec4 color{1.0f};  // RGB + opacity
   std::vector<ShapePart> parts;
+  // An imported mesh instead of painted parts (scene/asset_library.hpp): the glTF file,
+  // and where its centre was placed. Empty for painted shapes.
+  std::string asset;
+  glm::vec3 asset_offset{0.0f};
   std::uint64_t revision = 0;  // bumped on every change of this shape's input
 };
 

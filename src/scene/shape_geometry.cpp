@@ -1,6 +1,7 @@
 #include "scene/shape_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -33,6 +34,83 @@ float median_radius(const BrushRegion& region) {
   return r[k];
 }
 
+// The stamps (in painting order) that can cover points within `reach` of p: one pass over
+// the region per skeleton vertex, then every query near it scans only these.
+using StampList = std::vector<BrushStamp>;
+void stamps_near(const BrushRegion& region, glm::vec2 p, float reach, StampList& out) {
+  out.clear();
+  for (const BrushStamp& s : region.stamps()) {
+    const glm::vec2 d = s.center - p;
+    const float m = reach + s.radius;
+    if (d.x * d.x + d.y * d.y <= m * m) out.push_back(s);
+  }
+}
+
+// Last stamp covering q decides (brush_region.hpp); none: outside.
+bool inside_region(const StampList& st, glm::vec2 q) {
+  for (std::size_t i = st.size(); i-- > 0;) {
+    const glm::vec2 d = q - st[i].center;
+    if (d.x * d.x + d.y * d.y <= st[i].radius * st[i].radius) return !st[i].erase;
+  }
+  return false;
+}
+
+// Distance from p along unit dir to the region's boundary, searched up to `reach`
+// (nullopt when still inside there). p must be inside.
+std::optional<float> boundary_distance(const StampList& region, glm::vec2 p, glm::vec2 dir, float reach) {
+  float lo = 0.0f, hi = -1.0f;
+  for (int k = 1; k <= 12; ++k) {
+    const float s = reach * float(k) / 12.0f;
+    if (!inside_region(region, p + dir * s)) {
+      hi = s;
+      break;
+    }
+    lo = s;
+  }
+  if (hi < 0.0f) return std::nullopt;
+  for (int it = 0; it < 24; ++it) {
+    const float m = 0.5f * (lo + hi);
+    (inside_region(region, p + dir * m) ? lo : hi) = m;
+  }
+  return 0.5f * (lo + hi);
+}
+
+// See the header: centres interior branch vertices between the boundary crossings
+// perpendicular to their branch.
+void centre_branch_vertices(Skeleton2D& sk, const BrushRegion& region) {
+  const std::size_t n = sk.points.size();
+  std::vector<int> degree(n, 0);
+  std::vector<std::array<std::uint32_t, 2>> nb(n, {0, 0});
+  for (const auto& s : sk.segments) {
+    if (s[0] >= n || s[1] >= n || s[0] == s[1]) continue;
+    if (degree[s[0]] < 2) nb[s[0]][std::size_t(degree[s[0]])] = s[1];
+    if (degree[s[1]] < 2) nb[s[1]][std::size_t(degree[s[1]])] = s[0];
+    ++degree[s[0]];
+    ++degree[s[1]];
+  }
+  const std::vector<glm::vec2> before = sk.points;  // directions from unmoved neighbours
+  StampList local;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (degree[i] != 2) continue;
+    const glm::vec2 t = before[nb[i][1]] - before[nb[i][0]];
+    const float len = glm::length(t);
+    const float r = sk.radii[i];
+    if (!(len > 0.0f) || !(r > 0.0f) || !std::isfinite(r)) continue;
+    stamps_near(region, before[i], 2.0f * r, local);
+    if (!inside_region(local, before[i])) continue;
+    const glm::vec2 nrm(-t.y / len, t.x / len);
+    const auto a = boundary_distance(local, before[i], nrm, 2.0f * r);
+    const auto b = boundary_distance(local, before[i], -nrm, 2.0f * r);
+    if (!a || !b) continue;
+    const float width = 0.5f * (*a + *b);
+    // Not a band cross-section (near a junction, in a cap, across a neighbouring stroke):
+    // leave the vertex as the skeleton made it.
+    if (std::abs(width - r) > kCentreMaxRadiusChange * r) continue;
+    sk.points[i] = before[i] + nrm * (0.5f * (*a - *b));
+    sk.radii[i] = width;
+  }
+}
+
 }  // namespace
 
 bool same_part(const ShapePart& a, const ShapePart& b) {
@@ -47,6 +125,32 @@ bool same_part(const ShapePart& a, const ShapePart& b) {
         sa[i].radius != sb[i].radius || sa[i].erase != sb[i].erase)
       return false;
   return true;
+}
+
+float shape_cell_size(const Field& field, float cells_per_radius, float max_cells_along) {
+  if (!field.has_positive()) return 0.0f;
+  std::vector<std::pair<double, double>> rw;  // (radius, weight)
+  double total = 0.0;
+  for (const Primitive& p : field.primitives()) {
+    // Weak primitives (the free-end cap points, weight < 1) are no features of their own.
+    if (p.weight < 1.0) continue;
+    const double w = p.kind == Primitive::Kind::segment ? p.length : 2.0 * p.ra;
+    rw.emplace_back(p.min_radius(), w);
+    total += w;
+  }
+  if (rw.empty()) return 0.0f;
+  std::sort(rw.begin(), rw.end());
+  double r_ref = rw.front().first, acc = 0.0;
+  for (const auto& [r, w] : rw) {
+    acc += w;
+    r_ref = r;
+    if (acc >= 0.1 * total) break;
+  }
+  const glm::vec3 ext = field.bounds().size();
+  const float longest = std::max({ext.x, ext.y, ext.z});
+  const float cpr = cells_per_radius > 0.0f && std::isfinite(cells_per_radius) ? cells_per_radius : kCellsPerRadius;
+  const float along = max_cells_along > 0.0f && std::isfinite(max_cells_along) ? max_cells_along : 256.0f;
+  return std::max(float(r_ref) / cpr, longest / along);
 }
 
 RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const JobControl& control) {
@@ -77,6 +181,7 @@ std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl
     } else {
       auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, control));
       if (!skel) return std::nullopt;
+      centre_branch_vertices(*skel, part.region);
       g.skeleton = std::move(*skel);
     }
     const Skeleton2D& sk = g.skeleton;

@@ -13,6 +13,17 @@
 //     region_raster's cell and side caps (512^2 cells) bound the cost of huge regions;
 //   - everything else at region_to_skeleton's defaults (exact radii from the stamps, spur
 //     pruning at 0.8 of the junction radius, simplification in cells).
+// Axis centring (after region_to_skeleton). The skeleton's vertices sit on raster cell
+// centres, up to ~0.6 cell off the true axis (7% of r at 8 cells per radius), and
+// region_to_skeleton refines radii and free ends but not interior positions; a tube then
+// bulges on one side by that much (measured: up to 6% on diagonal bands). So every vertex
+// of degree 2 is moved to the midpoint of the two boundary crossings along the
+// perpendicular to its branch (chord of its two neighbours), found by bisection against
+// the painted stamps themselves (last stamp wins), and takes half their distance as its
+// radius - unless that half-width differs from its radius by more than
+// kCentreMaxRadiusChange (not a band cross-section: near a junction, in a cap), when it
+// stays as it was. Junctions and free ends are left to region_to_skeleton.
+//
 // Placement in 3D: point p (plane coords) -> frame.to_world(p); radii unchanged (the plane
 // coordinates are world units). Segments become segment primitives; a point used by no
 // segment becomes a point primitive (a sphere: a painted dot or round blob).
@@ -73,6 +84,8 @@ struct ShapeField {
 };
 
 inline constexpr int kTargetCellsAcross = 96;
+inline constexpr float kCentreMaxRadiusChange = 0.2f;
+inline constexpr float kCellsPerRadius = 2.8f;
 inline constexpr float kCapExtension = 0.5f;
 inline constexpr float kCapPointOffset = 0.5f;
 inline constexpr float kCapPointRadius = 0.85f;
@@ -83,6 +96,22 @@ inline constexpr float kCellsPerThinRadius = 8.0f;
 RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const JobControl& control);
 
 bool same_part(const ShapePart& a, const ShapePart& b);
+
+// The polygonizer lattice spacing for a shape's field:
+//   h = max(r_ref / cells_per_radius, longest extent of the field's bounds / max_cells_along)
+// where r_ref is the length-weighted 10th percentile of the radii of the full-weight
+// primitives (a segment weighs its length, at its smaller radius; a point its diameter;
+// the weak free-end cap points are left out). Not the
+// minimum: a painted stroke often ends in a tip a fraction of its radius wide (pressure
+// lifting, the raster's last cells), and that one tip would otherwise set the lattice for
+// the whole shape (5x the triangles for a vessel); the tip is still meshed, closed and
+// manifold, only more coarsely. kCellsPerRadius = 2.8 rather than 3: with an integer
+// ratio, a tube painted along a lattice line (any horizontal stroke in the default view:
+// plane z = 0, axis y = const) has its surface through lattice corners, which the marching
+// tetrahedra turn into slivers with unreliable face normals (measured: 60+ degrees off).
+// 0 for a field with no positive primitive.
+float shape_cell_size(const Field& field, float cells_per_radius = kCellsPerRadius,
+                      float max_cells_along = 256.0f);
 
 std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
                                             const ShapeField* previous = nullptr);

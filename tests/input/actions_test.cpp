@@ -14,7 +14,7 @@ namespace {
 const std::set<std::string> kRequired = {
     "tool.ink", "tool.brush", "tool.eraser", "tool.texture", "tool.arrow", "tool.flow",
     "tool.gradient", "tool.cut", "tool.cells", "tool.navigate", "shape.category",
-    "shape.commit", "shape.select", "edit.undo", "edit.redo", "edit.clear", "timeline.play",
+    "shape.commit", "shape.import", "shape.select", "edit.undo", "edit.redo", "edit.clear", "timeline.play",
     "timeline.pause", "timeline.toggle", "timeline.seek", "timeline.add_event", "mode.create",
     "mode.play", "camera.reset", "camera.preset", "camera.orbit", "camera.zoom", "camera.pan",
     "scene.export_gltf", "scene.save", "scene.load", "kiosk.scenario", "kiosk.attract"};

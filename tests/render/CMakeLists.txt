@@ -2,6 +2,7 @@
 # egl_surfaceless.cpp is compiled in directly so the test does not pull in SDL/libinput.
 add_executable(test_render
   render_test.cpp
+  shape_render_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/util/image_compare.cpp
   ${CMAKE_SOURCE_DIR}/src/platform/egl_surfaceless.cpp
 )

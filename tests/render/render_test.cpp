@@ -21,57 +21,11 @@
 #include "render/shader_source.hpp"
 #include "ui/ui.hpp"
 #include "util/image_compare.hpp"
+#include "render_fixture.hpp"
 
 namespace bs {
 namespace {
-
-class RenderTest : public ::testing::Test {
-protected:
-  static void SetUpTestSuite() {
-    // Before the first EGL call: ES 3.0 as on the boards, and no shader cache writes.
-    ::setenv("MESA_GLES_VERSION_OVERRIDE", "3.0", 0);
-    ::setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-    auto ctx = EglSurfacelessContext::create();
-    if (!ctx) {
-      s_error = ctx.error();
-      return;
-    }
-    s_ctx.emplace(std::move(*ctx));
-  }
-  static void TearDownTestSuite() { s_ctx.reset(); }
-  void SetUp() override { ASSERT_TRUE(s_ctx.has_value()) << "EGL surfaceless: " << s_error; }
-
-  static RgbaImage render(Renderer& r, const FrameInput& in) {
-    OffscreenTarget target;
-    auto ok = target.create(in.size.x, in.size.y);
-    EXPECT_TRUE(ok.has_value()) << ok.error();
-    target.bind();
-    r.draw(in);
-    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-    return {in.size.x, in.size.y, target.read_rgba()};
-  }
-  static RgbaImage render_once(const FrameInput& in) {
-    Renderer r;
-    auto ok = r.init();
-    EXPECT_TRUE(ok.has_value()) << ok.error();
-    return render(r, in);
-  }
-
-  static std::optional<EglSurfacelessContext> s_ctx;
-  static std::string s_error;
-};
-std::optional<EglSurfacelessContext> RenderTest::s_ctx;
-std::string RenderTest::s_error;
-
-float luminance(const RgbaImage& img, int x, int y) {
-  const std::uint8_t* p = &img.pixels[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 4];
-  return (0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]) / 255.0f;
-}
-
-glm::vec3 rgb(const RgbaImage& img, glm::vec2 px) {
-  const std::uint8_t* p = &img.pixels[(std::size_t(px.y) * std::size_t(img.width) + std::size_t(px.x)) * 4];
-  return glm::vec3(p[0], p[1], p[2]) / 255.0f;
-}
+using namespace test_render;
 
 Stroke segment(glm::vec2 a, glm::vec2 b, float width, int n = 40) {
   Stroke s;
@@ -89,9 +43,6 @@ float ink_luminance() {
   return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
 }
 
-std::string artifact(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / name).string();
-}
 
 TEST_F(RenderTest, GlVersionIsEs30UnderTheOverride) {
   const char* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
@@ -147,7 +98,10 @@ TEST_F(RenderTest, PaperHasGrainAndIsDeterministic) {
 }
 
 TEST_F(RenderTest, AStrokePutsInkWhereItGoesAndNowhereElse) {
-  Stroke s = segment({0.2f, 0.5f}, {0.8f, 0.5f}, 0.02f);  // 8 px wide at 400 px
+  // 8 px wide at 400 px, centred a quarter pixel off the pixel grid so that its edges
+  // fall inside pixels (an edge on a pixel boundary has no partially covered pixel).
+  const float cy = 200.25f / 400.0f;
+  Stroke s = segment({0.2f, cy}, {0.8f, cy}, 0.02f);
   FrameInput in;
   in.size = {640, 400};
   in.ink = std::span<const Stroke>(&s, 1);
@@ -160,7 +114,7 @@ TEST_F(RenderTest, AStrokePutsInkWhereItGoesAndNowhereElse) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const float dx = std::max({128.0f - float(x), 0.0f, float(x) - 512.0f});
-      const float dy = std::abs(float(y) + 0.5f - 200.0f);
+      const float dy = std::abs(float(y) + 0.5f - 200.25f);
       if (std::hypot(dx, dy) > 8.0f && luminance(img, x, y) < 0.6f) ++stray;
     }
   EXPECT_EQ(stray, 0);
@@ -168,7 +122,7 @@ TEST_F(RenderTest, AStrokePutsInkWhereItGoesAndNowhereElse) {
   int mid = 0;
   for (int y = 190; y < 210; ++y) {
     const float l = luminance(img, 320, y);
-    mid += l > 0.3f && l < 0.75f;
+    mid += l > ink_luminance() + 0.1f && l < 0.75f;
   }
   EXPECT_GE(mid, 1);
 }

@@ -114,7 +114,7 @@ TEST(Editor, TimelinePlaysOnTheSimulationClock) {
   Editor ed;
   ed.apply(ActionEvent{"timeline.toggle", "", 0});
   EXPECT_TRUE(ed.playing());
-  for (int i = 0; i < 60; ++i) ed.step(1.0 / 60);
+  for (int i = 0; i < 60; ++i) ed.step(i / 60.0, 1.0 / 60);
   EXPECT_NEAR(ed.play_time(), 1.0, 1e-9);
   EXPECT_TRUE(ed.apply(ActionEvent{"timeline.seek", "0.25", 0}));
   EXPECT_DOUBLE_EQ(ed.play_time(), 0.25);

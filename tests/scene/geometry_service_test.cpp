@@ -62,8 +62,9 @@ TEST(GeometryService, FieldIsSynchronousMeshArrivesAfterWaitAndCollect) {
   EXPECT_EQ(test::component_count(m), 1u);
   EXPECT_GT(geo.mesh_revision(4), 0u);
   EXPECT_FALSE(geo.collect());  // nothing new
-  // The lattice rule: a third of the smallest radius (here the extent bound is looser).
-  EXPECT_NEAR(geo.cell_size(4), geo.field(4)->min_radius() / 3.0f, 1e-6f);
+  // The lattice rule: the band's radius / 2.8 (here the extent bound is looser).
+  EXPECT_NEAR(geo.cell_size(4), 2.0f / kCellsPerRadius, 0.02f);
+  EXPECT_EQ(geo.cell_size(4), shape_cell_size(*geo.field(4)));
   expect_same_mesh(m, full_mesh(*geo.field(4), geo.cell_size(4)));
   EXPECT_EQ(geo.field(99), nullptr);
   EXPECT_EQ(geo.mesh(99), nullptr);
@@ -139,7 +140,7 @@ TEST(GeometryService, ThinnerPartChangesTheLattice) {
   geo.wait_idle();
   geo.collect();
   EXPECT_LT(geo.cell_size(1), 0.5f * coarse);
-  EXPECT_NEAR(geo.cell_size(1), geo.field(1)->min_radius() / 3.0f, 1e-6f);
+  EXPECT_NEAR(geo.cell_size(1), 0.6f / kCellsPerRadius, 0.01f);
   expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), geo.cell_size(1)));
 }
 
@@ -201,7 +202,7 @@ TEST(GeometryService, RemovedShapeDropsItsGeometry) {
 
 TEST(GeometryService, WaitIdleMakesRunsIdentical) {
   auto run = [] {
-    GeometryService geo(GeometryServiceSettings{3.0f, 256.0f, 2, 1});
+    GeometryService geo(GeometryServiceSettings{kCellsPerRadius, 256.0f, 2, 1});
     std::vector<TriMesh> out;
     std::vector<Shape> doc{shape_with(1, {band({-20, 0}, {20, 0}, 2.5f)}),
                            shape_with(2, {band({-5, 15}, {5, 18}, 1.5f)})};

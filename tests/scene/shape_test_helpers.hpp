@@ -102,13 +102,12 @@ inline Shape& apply_placement(std::vector<Shape>& shapes, const Placement& p,
   return shapes.back();
 }
 
-// Field then mesh, at the service's default lattice rule (min radius / 3, at most 256
-// cells along the shape) unless `cell` is given.
+// Field then mesh, at the service's lattice rule (shape_cell_size) unless `cell` is given.
 inline TriMesh mesh_shape(const Shape& shape, float cell = 0.0f, ShapeField* field_out = nullptr) {
   auto sf = build_shape_field(shape, JobControl{});
   if (!sf) return {};
   PolygonizeSettings ps;
-  ps.cell_size = cell;
+  ps.cell_size = cell > 0.0f ? cell : shape_cell_size(sf->field);
   auto m = polygonize(sf->field, ps);
   if (field_out) *field_out = std::move(*sf);
   return m ? *m : TriMesh{};

@@ -77,9 +77,11 @@ TriMesh create(const CommittedRegion& r, const Camera& cam, unsigned threads, Ti
   shape.parts.push_back(pl.part);
   auto sf = build_shape_field(shape, JobControl{});
   const double t1 = now_ms();
+  // As the geometry service meshes it: its lattice rule, an incremental polygonizer.
   IncrementalPolygonizer poly([&] {
     PolygonizeSettings ps;
     ps.threads = threads;
+    ps.cell_size = shape_cell_size(sf->field);
     return ps;
   }());
   auto m = poly.update(sf->field, {});

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Writes content/traces/case_study.json: the bundled case study (paper Section 3.4 and
+Figure 5), as far as the landed capabilities go. With the brush, a person paints a
+branching vessel in three overlapping passes, orbits the view a quarter turn and paints
+a side stub that blends into it, comes back to the front and paints red and white blood
+cells inside the vessel, each committed by lifting the pen for a moment.
+
+Later capabilities extend this script (fibres around the vessel, the cell distribution,
+flow, the cut) rather than starting another. Run: python3 content/traces/make_case_study.py"""
+import json
+import math
+
+events = []
+t = 0.2
+pid = 0
+
+
+def act(name, value=None, pause=0.15):
+    global t
+    e = {"t": round(t, 4), "type": "action", "name": name}
+    if value is not None:
+        e["value"] = value
+    events.append(e)
+    t += pause
+
+
+def stroke(points, pressure=0.9, rate=120):
+    """One pen contact through `points` at `rate` samples per second."""
+    global t, pid
+    for i, (x, y) in enumerate(points):
+        phase = "down" if i == 0 else "up" if i == len(points) - 1 else "move"
+        events.append({"t": round(t, 4), "type": "pen", "phase": phase, "x": round(x, 5), "y": round(y, 5),
+                       "p": pressure, "id": pid})
+        t += 1 / rate
+    pid += 1
+    t += 0.12
+
+
+def commit_pause():
+    global t
+    t += 0.8  # longer than the brush's commit delay: the region becomes a shape
+
+
+def path(f, n):
+    return [f(i / (n - 1)) for i in range(n)]
+
+
+def vessel_axis(s):
+    return 0.14 + 0.74 * s, 0.56 + 0.05 * math.sin(4.0 * s)
+
+
+act("tool.brush")
+act("shape.category", "vessel")
+# The main vessel: three overlapping passes along a gentle S make a band ~0.17 view high.
+for off in (-0.045, 0.0, 0.045):
+    stroke(path(lambda s: (vessel_axis(s)[0], vessel_axis(s)[1] + off), 70))
+# A branch leaving the vessel up and to the right (the Y of the paper's Figure 5).
+for off in (-0.025, 0.02):
+    stroke(path(lambda s: (0.5 + 0.28 * s + off, 0.52 - 0.36 * s), 45), pressure=0.75)
+commit_pause()
+
+# A quarter turn around the vessel; the stub painted over its right end blends into it.
+act("camera.orbit", "0.5 0", pause=0.3)
+stroke(path(lambda s: (0.5 + 0.2 * s, 0.56), 30), pressure=0.8)
+commit_pause()
+act("camera.reset", pause=0.3)
+
+# Blood cells inside the vessel: small round dabs, each its own shape.
+act("shape.category", "red_cell")
+for cx in (0.22, 0.36, 0.62, 0.78):
+    cy = vessel_axis((cx - 0.14) / 0.74)[1]
+    stroke(path(lambda s: (cx + 0.012 * math.cos(7 * s) / 1.6, cy + 0.012 * math.sin(7 * s)), 16), pressure=0.55)
+    commit_pause()
+act("shape.category", "white_cell")
+for cx in (0.29, 0.7):
+    cy = vessel_axis((cx - 0.14) / 0.74)[1] + 0.02
+    stroke(path(lambda s: (cx + 0.015 * math.cos(7 * s) / 1.6, cy + 0.015 * math.sin(7 * s)), 16), pressure=0.7)
+    commit_pause()
+act("tool.ink")
+
+with open(__file__.replace("make_case_study.py", "case_study.json"), "w") as f:
+    json.dump({"version": 1, "view": [1280, 800], "events": events}, f, separators=(",", ":"))
+    f.write("\n")
+print(f"{len(events)} events, {t:.1f} s")
