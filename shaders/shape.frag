@@ -9,9 +9,10 @@
 // - Shading happens on display-encoded colour (u_color is sRGB-encoded on the CPU): an
 //   illustrative choice, cheap (no per-fragment pow), and it keeps the stated colour in the
 //   lit half-tones.
-// - Paper look, two scales: object-space mottling (v_mottle, sticks to the surface) and the
-//   sheet's own tooth and fibres, read from the paper texture at this pixel, so a shape looks
-//   painted on the same sheet as the ink rather than pasted over it.
+// - Paper look: object-space value-noise mottling (v_mottle, per vertex, so it sticks to the
+//   surface), multiplying the lit colour like pigment soaked unevenly into paper; the sheet's
+//   own tooth and fibres show through the transparent surfaces. (Reading the paper texture
+//   here to grain opaque shapes too cost about a third of the 3D pass on llvmpipe: dropped.)
 // - Contour: |N.V| divided by its screen-space derivative estimates the distance in pixels
 //   to the contour (near a contour N.V grows like sqrt(distance), so ratio = 2 * distance);
 //   the ink band is u_outline_px wide whatever the zoom, antialiased on its inner side, and
@@ -23,8 +24,6 @@ precision highp int;
 uniform vec4 u_color;           // display-encoded RGB, opacity
 uniform vec3 u_ink;             // display-encoded outline colour
 uniform float u_outline_px;     // contour band width
-uniform sampler2D u_paper;      // the sheet's paper, same size as the viewport
-uniform vec3 u_paper_inv_base;  // 1 / the paper's base colour
 
 in vec3 v_view_position;
 in vec3 v_view_normal;
@@ -48,10 +47,8 @@ void main() {
   s *= s;
   s *= s;
   s *= s;
-  vec3 paper = texelFetch(u_paper, ivec2(gl_FragCoord.xy), 0).rgb * u_paper_inv_base;
-  vec3 grain = 1.0 + 2.0 * (paper - 1.0);
-  float mottle = 0.8 + 0.34 * v_mottle;
-  vec3 col = u_color.rgb * (0.28 + 0.64 * key + 0.14 * fill) * mottle * grain + 0.12 * s;
+  float mottle = 0.78 + 0.36 * v_mottle;
+  vec3 col = u_color.rgb * ((0.24 + 0.68 * key + 0.14 * fill) * mottle) + 0.12 * s;
 
   // A membrane thickens toward its contour (more material along the view ray).
   float rim = 1.0 - ndv;

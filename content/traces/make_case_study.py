@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Writes content/traces/case_study.json: the bundled case study (paper Section 3.4 and
 Figure 5), as far as the landed capabilities go. With the brush, a person paints a
-branching vessel in three overlapping passes, orbits the view a quarter turn and paints
-a side stub that blends into it, comes back to the front and paints red and white blood
+branching vessel in three overlapping passes, orbits the view an eighth of a turn and
+paints a side branch that blends into it, comes back to the front and paints red and white blood
 cells inside the vessel, each committed by lifting the pen for a moment.
 
 Later capabilities extend this script (fibres around the vessel, the cell distribution,
@@ -59,9 +59,10 @@ for off in (-0.025, 0.02):
     stroke(path(lambda s: (0.5 + 0.28 * s + off, 0.52 - 0.36 * s), 45), pressure=0.75)
 commit_pause()
 
-# A quarter turn around the vessel; the stub painted over its right end blends into it.
-act("camera.orbit", "0.5 0", pause=0.3)
-stroke(path(lambda s: (0.5 + 0.2 * s, 0.56), 30), pressure=0.8)
+# An eighth of a turn around the vessel; a side branch painted from there, starting over
+# the vessel, blends into it and leaves it toward the viewer of the first view.
+act("camera.orbit", "0.25 0", pause=0.3)
+stroke(path(lambda s: (0.46 + 0.02 * s, 0.58 + 0.26 * s), 36), pressure=0.7)
 commit_pause()
 act("camera.reset", pause=0.3)
 

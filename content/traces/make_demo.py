@@ -39,12 +39,13 @@ def curve(f, a, b, n):
 
 
 events.append({"t": 0.1, "type": "action", "name": "tool.ink"})
-# Vessel walls, a gentle S across the canvas, and a branch going up.
+# Vessel walls, a gentle S across the canvas, and a branch leaving the upper wall.
 wall = lambda off: (lambda s: (s, 0.52 + 0.06 * math.sin(5.0 * s) + off))
 stroke(curve(wall(-0.07), 0.12, 0.92, 90))
 stroke(curve(wall(0.07), 0.12, 0.92, 90))
-stroke(curve(lambda s: (0.55 + 0.25 * s, 0.47 - 0.35 * s + 0.03 * math.sin(6 * s)), 0.0, 1.0, 50))
-stroke(curve(lambda s: (0.62 + 0.25 * s, 0.52 - 0.33 * s + 0.03 * math.sin(6 * s)), 0.0, 1.0, 50))
+upper = lambda x: 0.52 + 0.06 * math.sin(5.0 * x) - 0.07
+stroke(curve(lambda s: (0.50 + 0.28 * s, upper(0.50) - 0.33 * s * (1.15 - 0.3 * s)), 0.0, 1.0, 50))
+stroke(curve(lambda s: (0.64 + 0.24 * s, upper(0.64) - 0.28 * s * (1.15 - 0.3 * s)), 0.0, 1.0, 50))
 # Cells in the vessel: small loops.
 for cx in (0.2, 0.33, 0.47, 0.7, 0.84):
     cy = 0.52 + 0.06 * math.sin(5.0 * cx) + rng.uniform(-0.02, 0.02)

@@ -54,6 +54,18 @@ void register_render_steps(bench::Registry& registry) {
                   });
                 },
                 30});
+  registry.add({"case study frame 1280x800 (orbiting)",
+                "one headless frame of the case study (branching vessel, 6 cells, transparency) while the "
+                "camera orbits, so the cached 3D sheet is redrawn every frame; draw + glFinish on llvmpipe",
+                [] {
+                  auto c = make_canvas({1280, 800}, content_path("traces/case_study.json"));
+                  return std::function<void()>([c] {
+                    c->session->editor().apply(ActionEvent{"camera.orbit", "0.002 0", 0});
+                    draw_session(c->renderer, *c->session, c->size);
+                    glFinish();
+                  });
+                },
+                30});
 }
 
 }  // namespace bs::app

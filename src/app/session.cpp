@@ -114,6 +114,7 @@ void Session::step() {
 void Session::sync_ui() {
   ui::UiState s = m_ui.state();
   s.active_tool = std::string("tool.") + tool_name(m_editor.tool());
+  s.category = category_info(m_editor.category()).name;
   s.playing = m_editor.playing();
   s.time = m_editor.play_time();
   s.implemented_tools.clear();

@@ -33,8 +33,8 @@ struct Window {
 // (1 - (R k)^2) t^2 - 2 (w.u + R^2 (ra + extra) k) t + |w|^2 - R^2 (ra + extra)^2 < 0.
 Window support_window(const Primitive& s, double pw, double w2, double extra) {
   const double alpha = kSupport * (s.ra + extra);
-  const double beta = kSupport * s.slope;
-  const double A = 1.0 - beta * beta;
+  const double beta = s.support_slope;
+  const double A = s.window_a;
   const double b = -(pw + alpha * beta);
   const double C = w2 - alpha * alpha;
   double lo = 0.0, hi = s.length;
@@ -53,7 +53,7 @@ Window support_window(const Primitive& s, double pw, double w2, double extra) {
       const double sq = std::sqrt(disc);
       // Stable roots of A t^2 + 2 b t + C.
       const double q = -(b + std::copysign(sq, b));
-      double r1 = q / A, r2 = (q != 0.0) ? C / q : r1;
+      double r1 = q * s.inv_window_a, r2 = (q != 0.0) ? C / q : r1;
       if (r1 > r2) std::swap(r1, r2);
       lo = std::max(lo, r1);
       hi = std::min(hi, r2);
@@ -73,25 +73,39 @@ Window support_window(const Primitive& s, double pw, double w2, double extra) {
 // Calls body(t, weight) on the quadrature nodes of the window split by radius ratio.
 template <class Body>
 void integrate(const Primitive& s, Window win, Body&& body) {
+  const auto gauss = [&](double ta, double tb) {
+    const double half = 0.5 * (tb - ta), mid = 0.5 * (ta + tb);
+    for (int q = 0; q < 4; ++q) body(mid + half * kGaussX[q], half * kGaussW[q]);
+  };
+  if (s.slope == 0.0) {
+    gauss(win.t0, win.t1);
+    return;
+  }
   const double r0 = s.ra + s.slope * win.t0;
   const double r1 = s.ra + s.slope * win.t1;
   const double ratio = std::max(r0, r1) / std::max(std::min(r0, r1), 1e-300);
+  // pieces = ceil(log(ratio) / log(kPieceRatio)), by repeated multiplication: this runs
+  // for every field sample near a tapered segment, and log/pow cost more than the
+  // quadrature itself.
   int pieces = 1;
-  if (ratio > kPieceRatio && s.slope != 0.0)
-    pieces = std::min(kMaxPieces, int(std::ceil(std::log(ratio) / std::log(kPieceRatio))));
+  for (double reach = kPieceRatio; reach < ratio && pieces < kMaxPieces; reach *= kPieceRatio) ++pieces;
+  if (pieces == 1) {
+    gauss(win.t0, win.t1);
+    return;
+  }
   double ta = win.t0;
   // Breakpoints at geometrically spaced radii keep every piece equally far (relatively)
   // from the pole of 1/r.
-  const double q = pieces > 1 ? std::pow(r1 / r0, 1.0 / pieces) : 1.0;
+  const double q = pieces == 2 ? std::sqrt(r1 / r0) : std::pow(r1 / r0, 1.0 / pieces);
+  const double inv_slope = 1.0 / s.slope;
   double ri = r0;
   for (int i = 0; i < pieces; ++i) {
     double tb = win.t1;
     if (i + 1 < pieces) {
       ri *= q;
-      tb = (ri - s.ra) / s.slope;
+      tb = (ri - s.ra) * inv_slope;
     }
-    const double half = 0.5 * (tb - ta), mid = 0.5 * (ta + tb);
-    for (int q = 0; q < 4; ++q) body(mid + half * kGaussX[q], half * kGaussW[q]);
+    gauss(ta, tb);
     ta = tb;
   }
 }
@@ -130,6 +144,9 @@ Primitive Primitive::make_segment(const glm::vec3& a, const glm::vec3& b, float 
   p.ra = ra;
   p.slope = (double(rb) - double(ra)) / len;
   p.weight = weight;
+  p.support_slope = kSupport * p.slope;
+  p.window_a = 1.0 - p.support_slope * p.support_slope;
+  p.inv_window_a = std::abs(p.window_a) < 1e-12 ? 0.0 : 1.0 / p.window_a;
   // The support is a union of balls whose centre and radius are linear in t: its extent
   // along every axis is reached at an end.
   const glm::vec3 ea(float(kSupport * ra)), eb(float(kSupport * rb));
@@ -149,9 +166,9 @@ double primitive_value(const Primitive& s, const glm::dvec3& p) {
   if (win.empty()) return 0.0;
   double sum = 0.0;
   integrate(s, win, [&](double t, double wq) {
-    const double r = s.ra + s.slope * t;
+    const double inv_r = 1.0 / (s.ra + s.slope * t);
     const double d2 = w2 - 2.0 * t * pw + t * t;
-    sum += wq * scalis::kernel(d2 / (r * r)) / r;
+    sum += wq * scalis::kernel(d2 * (inv_r * inv_r)) * inv_r;
   });
   return s.weight * kSegNorm * sum;
 }
@@ -171,13 +188,13 @@ double primitive_value_gradient(const Primitive& s, const glm::dvec3& p, glm::dv
   double sum = 0.0;
   glm::dvec3 g(0.0);
   integrate(s, win, [&](double t, double wq) {
-    const double r = s.ra + s.slope * t;
-    const double inv_r2 = 1.0 / (r * r);
+    const double inv_r = 1.0 / (s.ra + s.slope * t);
+    const double inv_r2 = inv_r * inv_r;
     const double d2 = w2 - 2.0 * t * pw + t * t;
     const double y = d2 * inv_r2;
-    sum += wq * scalis::kernel(y) / r;
+    sum += wq * scalis::kernel(y) * inv_r;
     // d/dp g(|p - s|^2 / r^2) / r = g'(y) 2 (p - s) / r^3
-    g += (wq * scalis::kernel_dy(y) * 2.0 * inv_r2 / r) * (w - t * s.u);
+    g += (wq * scalis::kernel_dy(y) * 2.0 * inv_r2 * inv_r) * (w - t * s.u);
   });
   grad += (s.weight * kSegNorm) * g;
   return s.weight * kSegNorm * sum;

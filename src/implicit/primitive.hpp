@@ -29,6 +29,11 @@ struct Primitive {
   double slope = 0.0;    // dr/dt, so r(t) = ra + slope t
   double weight = 1.0;   // signed
   AABB box;              // support bounds
+  // Set by make_segment, for the support window (primitive.cpp): kSupport * slope and
+  // 1 - (kSupport * slope)^2, and 1 / that (0 when it is ~0).
+  double support_slope = 0.0;
+  double window_a = 1.0;
+  double inv_window_a = 1.0;
 
   double rb() const { return ra + slope * length; }
   double min_radius() const { return kind == Kind::point ? ra : std::min(ra, rb()); }

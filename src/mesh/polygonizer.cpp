@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 
@@ -22,6 +22,7 @@ using detail::BlockMesh;
 using detail::EdgeKey;
 
 constexpr int kBlock = 8;                 // cells per block edge
+static_assert(kBlock == 8, "BlockMesher::shared_cell splits corner coordinates by shifts of 3");
 constexpr int kCorners = kBlock + 1;      // corners per block edge
 constexpr int kLeaf = 2;                  // cells per octree leaf edge
 constexpr std::size_t kMinBlocksPerThread = 256;
@@ -153,22 +154,95 @@ AABB block_box(const Lattice& lat, BlockCoord b) {
   return AABB{glm::vec3(lo), glm::vec3(hi)};
 }
 
+// Corner values shared by the blocks of one meshing job. The surface band is thin, so a
+// good share of the corners a block evaluates lie on its faces, where up to 8 blocks need
+// them (measured on the case-study vessel: 84.6k corner evaluations for 63.3k distinct
+// corners without sharing). A corner's value depends only on the corner and the field
+// (the primitives whose box holds it, summed in index order), so whichever block
+// computes it first publishes the same bits as any other would: the mesh does not depend
+// on which thread got there first. A face corner belongs to the block holding it at local
+// coordinates 0..7 with at least one of them 0 (its "owner"); each owner has a slot of
+// those 169 corners. A stored word is the bitwise NOT of the double's bits, so 0 means
+// "not yet" (the NOT of a value is never 0: that would be an all-ones NaN). Gradients are
+// not shared: only a minority of the corners need one.
+class CornerCache {
+public:
+  static constexpr int kPerOwner = kBlock * kBlock * kBlock - (kBlock - 1) * (kBlock - 1) * (kBlock - 1);
+
+  // Beyond this many owners (~16 MB of slots) nothing is shared: every block computes its
+  // own face corners, as it would anyway (same values, bit for bit), and a huge job does
+  // not pay for its slots in memory. The case-study vessel needs ~2.3k.
+  static constexpr std::size_t kMaxOwners = 12288;
+
+  explicit CornerCache(std::vector<BlockCoord> owners) : m_owners(std::move(owners)) {
+    std::sort(m_owners.begin(), m_owners.end());
+    m_owners.erase(std::unique(m_owners.begin(), m_owners.end()), m_owners.end());
+    if (m_owners.size() > kMaxOwners) m_owners.clear();
+    m_values = std::vector<std::atomic<std::uint64_t>>(m_owners.size() * kPerOwner);
+  }
+
+  // Owner slot of block b, or -1 (then its corners are not shared).
+  std::int64_t owner(BlockCoord b) const {
+    auto it = std::lower_bound(m_owners.begin(), m_owners.end(), b);
+    return it != m_owners.end() && *it == b ? std::int64_t(it - m_owners.begin()) : -1;
+  }
+  // Index in an owner's slot of its local corner (x, y, z) in 0..7, or -1 when no
+  // coordinate is 0 (an inner corner, seen by this block only).
+  static int face_index(int x, int y, int z) {
+    if (z == 0) return y * kBlock + x;
+    if (y == 0) return kBlock * kBlock + (z - 1) * kBlock + x;
+    if (x == 0) return kBlock * kBlock + (kBlock - 1) * kBlock + (z - 1) * (kBlock - 1) + (y - 1);
+    return -1;
+  }
+  bool load(std::int64_t cell, double& v) const {
+    const std::uint64_t w = m_values[std::size_t(cell)].load(std::memory_order_relaxed);
+    if (w == 0) return false;
+    v = std::bit_cast<double>(~w);
+    return true;
+  }
+  void store(std::int64_t cell, double v) {
+    m_values[std::size_t(cell)].store(~std::bit_cast<std::uint64_t>(v), std::memory_order_relaxed);
+  }
+
+private:
+  std::vector<BlockCoord> m_owners;
+  std::vector<std::atomic<std::uint64_t>> m_values;
+};
+
+// The owners the blocks `todo` of `blocks` read: each block and its upper neighbours.
+std::vector<BlockCoord> cache_owners(const std::vector<BlockCoord>& blocks, const std::vector<std::size_t>& todo) {
+  std::vector<BlockCoord> owners;
+  owners.reserve(todo.size() * 8);
+  for (std::size_t i : todo)
+    for (int c = 0; c < 8; ++c)
+      owners.push_back({blocks[i].x + (c & 1), blocks[i].y + ((c >> 1) & 1), blocks[i].z + ((c >> 2) & 1)});
+  return owners;
+}
+
 // Per-thread scratch, reused across blocks.
 struct Scratch {
   std::vector<std::uint32_t> prims, leaf_prims;
-  std::vector<double> values = std::vector<double>(kCorners * kCorners * kCorners);
+  // Corner and edge slots of the current block; only the slots a block used are reset
+  // after it (clearing all of them per block was a tenth of the meshing time).
+  std::vector<double> values =
+      std::vector<double>(kCorners * kCorners * kCorners, std::numeric_limits<double>::quiet_NaN());
   std::vector<glm::dvec3> grads = std::vector<glm::dvec3>(kCorners * kCorners * kCorners);
-  std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 7);
+  std::vector<std::uint8_t> has_grad = std::vector<std::uint8_t>(kCorners * kCorners * kCorners);
+  std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 7, -1);
+  std::vector<std::int32_t> used_corners, used_edges;
   std::vector<std::array<int, 3>> leaves;
 };
 
 class BlockMesher {
 public:
-  BlockMesher(const Field& field, const Lattice& lat, BlockCoord block, Scratch& scratch, BlockMesh& out)
-      : m_field(field), m_lat(lat), m_block(block), m_s(scratch), m_out(out) {
+  BlockMesher(const Field& field, const Lattice& lat, BlockCoord block, Scratch& scratch, BlockMesh& out,
+              CornerCache& cache)
+      : m_field(field), m_lat(lat), m_block(block), m_s(scratch), m_out(out), m_cache(cache) {
     m_origin[0] = std::int64_t(block.x) * kBlock;
     m_origin[1] = std::int64_t(block.y) * kBlock;
     m_origin[2] = std::int64_t(block.z) * kBlock;
+    for (int c = 0; c < 8; ++c)
+      m_owner[c] = cache.owner({block.x + (c & 1), block.y + ((c >> 1) & 1), block.z + ((c >> 2) & 1)});
   }
 
   void run() {
@@ -180,8 +254,18 @@ public:
     m_s.leaves.clear();
     cull(0, 0, 0, kBlock);
     if (m_s.leaves.empty()) return;
-    std::fill(m_s.values.begin(), m_s.values.end(), std::numeric_limits<double>::quiet_NaN());
-    std::fill(m_s.edge_vertex.begin(), m_s.edge_vertex.end(), -1);
+    struct Reset {
+      Scratch& s;
+      ~Reset() {
+        for (std::int32_t c : s.used_corners) {
+          s.values[std::size_t(c)] = std::numeric_limits<double>::quiet_NaN();
+          s.has_grad[std::size_t(c)] = 0;
+        }
+        for (std::int32_t e : s.used_edges) s.edge_vertex[std::size_t(e)] = -1;
+        s.used_corners.clear();
+        s.used_edges.clear();
+      }
+    } reset{m_s};
     for (const auto& leaf : m_s.leaves) {
       // Primitives reaching this leaf: every one whose support holds a point of the leaf
       // overlaps its box, so values are the same (bit for bit, same order) as with the
@@ -230,28 +314,61 @@ private:
       cull(x + (c & 1) * half, y + ((c >> 1) & 1) * half, z + ((c >> 2) & 1) * half, half);
   }
 
-  // Value (and gradient, kept for the vertices) at a block corner, computed once.
+  // Value at a block corner, computed once. Only a minority of the corners touch an edge
+  // the surface crosses, so the gradient (for the vertices) is computed apart, on demand.
   double value(int x, int y, int z) {
     const int ci = corner_index(x, y, z);
     double& v = m_s.values[ci];
     if (std::isnan(v)) {
+      m_s.used_corners.push_back(ci);
+      const std::int64_t shared = shared_cell(x, y, z);
+      if (shared >= 0 && m_cache.load(shared, v)) return v;
       const glm::dvec3 p = world(x, y, z);
-      glm::dvec3 grad(0.0);
       if (m_lat.clipped(p)) {
         v = kClipped;
       } else {
         double sum = 0.0;
         // Skipping primitives whose box misses p changes nothing (they add exact zeros).
+        // The primitives whose box holds p are the same whichever leaf lists them, so a
+        // corner shared by leaves or blocks gets the same value, bit for bit.
         const glm::vec3 pf(p);
+        const Primitive* prims = m_field.primitives().data();
         for (std::uint32_t id : m_s.leaf_prims) {
-          const Primitive& prim = m_field.primitives()[id];
-          if (prim.box.contains(pf)) sum += primitive_value_gradient(prim, p, grad);
+          const Primitive& prim = prims[id];
+          if (prim.box.contains(pf)) sum += primitive_value(prim, p);
         }
         v = sum;
       }
-      m_s.grads[ci] = grad;
+      if (shared >= 0) m_cache.store(shared, v);
     }
     return v;
+  }
+
+  // Slot of corner (x, y, z) (0..kBlock) in the shared cache, or -1.
+  std::int64_t shared_cell(int x, int y, int z) const {
+    const int ox = x >> 3, oy = y >> 3, oz = z >> 3;
+    const std::int64_t o = m_owner[ox | (oy << 1) | (oz << 2)];
+    const int f = CornerCache::face_index(x & 7, y & 7, z & 7);
+    if (o < 0 || f < 0) return -1;
+    return o * CornerCache::kPerOwner + f;
+  }
+
+  // Field gradient at a (non-clipped) block corner of the current leaf, computed once.
+  const glm::dvec3& gradient(int x, int y, int z) {
+    const int ci = corner_index(x, y, z);
+    glm::dvec3& g = m_s.grads[ci];
+    if (!m_s.has_grad[ci]) {
+      m_s.has_grad[ci] = 1;
+      const glm::dvec3 p = world(x, y, z);
+      const glm::vec3 pf(p);
+      const Primitive* prims = m_field.primitives().data();
+      g = glm::dvec3(0.0);
+      for (std::uint32_t id : m_s.leaf_prims) {
+        const Primitive& prim = prims[id];
+        if (prim.box.contains(pf)) primitive_value_gradient(prim, p, g);
+      }
+    }
+    return g;
   }
 
   void cell(int x, int y, int z) {
@@ -293,8 +410,10 @@ private:
     // Kuhn edges always go in a positive direction: the lower corner is the bitwise AND.
     const int lo_c = ca & cb, dir = ca ^ cb;
     const int lx = x + (lo_c & 1), ly = y + ((lo_c >> 1) & 1), lz = z + ((lo_c >> 2) & 1);
-    std::int32_t& slot = m_s.edge_vertex[corner_index(lx, ly, lz) * 7 + dir - 1];
+    const int slot_index = corner_index(lx, ly, lz) * 7 + dir - 1;
+    std::int32_t& slot = m_s.edge_vertex[std::size_t(slot_index)];
     if (slot >= 0) return std::uint32_t(slot);
+    m_s.used_edges.push_back(slot_index);
     const int hi_c = lo_c | dir;
     const double f0 = f[lo_c], f1 = f[hi_c];
     const glm::dvec3 p0 = world(lx, ly, lz);
@@ -303,9 +422,8 @@ private:
     glm::dvec3 normal(0.0);
     const bool clip_edge = f0 == kClipped || f1 == kClipped;
     if (!clip_edge) {
-      const glm::dvec3& g0 = m_s.grads[corner_index(lx, ly, lz)];
-      const glm::dvec3& g1 =
-          m_s.grads[corner_index(lx + (dir & 1), ly + ((dir >> 1) & 1), lz + ((dir >> 2) & 1))];
+      const glm::dvec3 g0 = gradient(lx, ly, lz);
+      const glm::dvec3 g1 = gradient(lx + (dir & 1), ly + ((dir >> 1) & 1), lz + ((dir >> 2) & 1));
       if (m_lat.refine) t = hermite_root(f0, f1, glm::dot(g0, p1 - p0), glm::dot(g1, p1 - p0), t);
       normal = -((1.0 - t) * g0 + t * g1);
     } else if ((f0 > kIso) != (f1 > kIso)) {
@@ -368,6 +486,8 @@ private:
   std::int64_t m_origin[3];
   Scratch& m_s;
   BlockMesh& m_out;
+  CornerCache& m_cache;
+  std::int64_t m_owner[8];
 };
 
 // Blocks overlapping the support of some positive primitive, inside the clip, sorted.
@@ -392,6 +512,7 @@ std::vector<BlockCoord> candidate_blocks(const Field& field, const Lattice& lat)
 bool mesh_blocks(const Field& field, const Lattice& lat, const std::vector<BlockCoord>& blocks,
                  const std::vector<std::size_t>& todo, std::vector<BlockMesh*>& results,
                  const PolygonizeSettings& settings) {
+  CornerCache cache(cache_owners(blocks, todo));
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   auto worker = [&](bool reporter) {
@@ -403,7 +524,7 @@ bool mesh_blocks(const Field& field, const Lattice& lat, const std::vector<Block
       }
       const std::size_t i = next.fetch_add(1);
       if (i >= todo.size()) return;
-      BlockMesher(field, lat, blocks[todo[i]], scratch, *results[i]).run();
+      BlockMesher(field, lat, blocks[todo[i]], scratch, *results[i], cache).run();
       // Only the calling thread reports, so the callback never runs concurrently.
       if (reporter && (i % 16 == 0)) settings.job.report(float(i) / float(todo.size()));
     }
@@ -420,6 +541,8 @@ bool mesh_blocks(const Field& field, const Lattice& lat, const std::vector<Block
   return true;
 }
 
+constexpr std::uint32_t kEmptySlot = std::numeric_limits<std::uint32_t>::max();
+
 TriMesh assemble(const std::vector<const BlockMesh*>& meshes) {
   TriMesh mesh;
   std::size_t nv = 0, ni = 0, nshared = 0;
@@ -431,17 +554,31 @@ TriMesh assemble(const std::vector<const BlockMesh*>& meshes) {
   mesh.positions.reserve(nv);
   mesh.normals.reserve(nv);
   mesh.indices.reserve(ni);
-  // Lookups only: indices are assigned in block order, never by map iteration.
-  std::unordered_map<EdgeKey, std::uint32_t, EdgeKeyHash> welded;
-  welded.reserve(nshared);
+  // Lookups only: indices are assigned in block order, never by table iteration. An
+  // open-addressing table (linear probing, at most half full) rather than a node-based
+  // map: one allocation instead of one per shared vertex.
+  std::size_t capacity = 16;
+  while (capacity < 2 * nshared) capacity *= 2;
+  struct Slot {
+    EdgeKey key;
+    std::uint32_t index = kEmptySlot;
+  };
+  std::vector<Slot> welded(capacity);
+  const EdgeKeyHash hash;
   std::vector<std::uint32_t> remap;
   for (const BlockMesh* b : meshes) {
     remap.resize(b->positions.size());
     for (std::size_t v = 0; v < b->positions.size(); ++v) {
       if (b->shared[v]) {
-        auto [it, inserted] = welded.try_emplace(b->keys[v], std::uint32_t(mesh.positions.size()));
-        remap[v] = it->second;
-        if (!inserted) continue;
+        const EdgeKey& key = b->keys[v];
+        std::size_t at = hash(key) & (capacity - 1);
+        while (welded[at].index != kEmptySlot && !(welded[at].key == key)) at = (at + 1) & (capacity - 1);
+        if (welded[at].index != kEmptySlot) {
+          remap[v] = welded[at].index;
+          continue;
+        }
+        welded[at].key = key;
+        welded[at].index = remap[v] = std::uint32_t(mesh.positions.size());
       } else {
         remap[v] = std::uint32_t(mesh.positions.size());
       }

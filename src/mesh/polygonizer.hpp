@@ -19,8 +19,11 @@
 // boxes where interval bounds of the field (kernel at distance -/+ the box's half
 // diagonal, primitive.hpp) prove the field is entirely above or below the iso-value, with
 // a 2% relative margin for quadrature error. Corner values are computed lazily and only
-// in the remaining 2^3-cell leaves. Blocks are meshed by `threads` threads and assembled in
-// block order, so the output is the same, bit for bit, whatever the thread timing.
+// in the remaining 2^3-cell leaves; values on block faces are shared between the blocks
+// of a job (a corner's value depends only on the corner, so whichever block computes it
+// publishes the same bits), gradients are computed only at the ends of edges the surface
+// crosses. Blocks are meshed by `threads` threads and assembled in block order, so the
+// output is the same, bit for bit, whatever the thread timing.
 //
 // Outputs: TriMesh positions/normals (one per vertex), indices (3 per triangle, CCW seen
 // from outside). Empty field (or no positive primitive) -> empty mesh; cancelled -> nullopt.

@@ -13,8 +13,6 @@ set(BS_SHADER_FILES
   ui_rect.frag
   shape.vert
   shape.frag
-  shape_exp1.frag
-  shape_exp2.frag
   region_stamp.vert
   region_stamp.frag
   region_composite.vert

@@ -3,14 +3,33 @@
 #include <algorithm>
 #include <cstddef>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "scene/camera.hpp"
 
 namespace bs {
 namespace {
 
-// The base colour of shaders/paper.frag (display-encoded): the shapes' paper grain is the
-// paper texture divided by it.
-constexpr glm::vec3 kPaperBase{0.957f, 0.937f, 0.890f};
+// llvmpipe builds each frame's scene (tile bins, post-transform vertices: megabytes for a
+// 100k-triangle mesh) in heap blocks freed at the end of the frame. With glibc's defaults
+// the freed top of the heap goes back to the kernel and big blocks are mmapped afresh, so
+// every 3D frame page-faults its working set in again: 15-30% of a 3D frame's CPU time on
+// this project's VMs, where a page fault is expensive. Keeping up to 256 MB of free heap
+// and a 32 MB mmap threshold is a process-wide choice, made once, by the component that
+// causes the churn. (Hardware drivers do not need it; it costs nothing there.)
+void keep_heap_for_software_gl() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    mallopt(M_TOP_PAD, 16 << 20);
+    return true;
+  }();
+  (void)done;
+#endif
+}
 
 struct RectInstance {
   float rect[4];
@@ -68,6 +87,7 @@ std::expected<void, std::string> Renderer::init() {
   m_blit = std::move(*blit);
   m_ink = std::move(*ink);
   m_rect = std::move(*rect);
+  keep_heap_for_software_gl();
   if (auto r = m_shapes.init(); !r) return std::unexpected(r.error());
   if (auto r = m_region.init(); !r) return std::unexpected(r.error());
   m_paper_size = m_paper.uniform("u_size");
@@ -335,7 +355,7 @@ void Renderer::draw(const FrameInput& in) {
       glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
       glDepthMask(GL_TRUE);
       glClear(GL_DEPTH_BUFFER_BIT);
-      m_shapes.draw(in.shapes, *in.camera, m_paper_tex, kPaperBase);
+      m_shapes.draw(in.shapes, *in.camera);
       m_stats.shapes_rendered = true;
     }
   }

@@ -68,7 +68,7 @@ struct RenderStats {
   std::size_t live_vertices = 0;
   std::size_t strokes_tessellated = 0;  // finished strokes re-tessellated this frame
   bool paper_rendered = false;          // the paper texture was (re)made this frame
-  bool sheet_rebaked = false;           // paper + all finished ink re-drawn into the sheet
+  bool sheet_rebaked = false;           // paper (+ shapes) + all finished ink re-drawn into the sheet
   std::size_t triangles_baked = 0;      // finished-ink triangles drawn into the sheet this frame
   bool shapes_rendered = false;         // the 3D pass ran this frame (else the sheet had them)
   ShapePassStats shapes;                // uploads, frees, triangles drawn, ...

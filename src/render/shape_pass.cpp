@@ -1,8 +1,8 @@
 #include "render/shape_pass.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -59,7 +59,7 @@ ShapePass::~ShapePass() {
 
 std::expected<void, std::string> ShapePass::init() {
   if (m_ready) return {};
-  auto p = GlProgram::build("shape.vert", std::getenv("BS_FRAG") ? std::getenv("BS_FRAG") : "shape.frag");
+  auto p = GlProgram::build("shape.vert", "shape.frag");
   if (!p) return std::unexpected(p.error());
   m_program = std::move(*p);
   m_u_model_view = m_program.uniform("u_model_view");
@@ -70,8 +70,6 @@ std::expected<void, std::string> ShapePass::init() {
   m_u_color = m_program.uniform("u_color");
   m_u_ink = m_program.uniform("u_ink");
   m_u_outline = m_program.uniform("u_outline_px");
-  m_u_paper = m_program.uniform("u_paper");
-  m_u_paper_inv = m_program.uniform("u_paper_inv_base");
   m_ready = true;
   return {};
 }
@@ -172,12 +170,22 @@ void ShapePass::sync(std::span<const ShapeDraw> shapes) {
   m_stats.resident = m_meshes.size();
 }
 
-void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, GLuint paper_tex,
-                     glm::vec3 paper_base) {
+void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
   if (!m_ready) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
   const glm::vec3 eye = camera.eye();
   if (!finite(view) || !finite(proj) || !finite(eye)) return;
+  // Frustum planes (Gribb-Hartmann) from the rows of proj * view, normalised: a sphere is
+  // outside when it lies entirely on the negative side of one of them.
+  const glm::mat4 pv = proj * view;
+  std::array<glm::vec4, 6> planes;
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec4 row_w{pv[0][3], pv[1][3], pv[2][3], pv[3][3]};
+    const glm::vec4 row_i{pv[0][i], pv[1][i], pv[2][i], pv[3][i]};
+    planes[std::size_t(2 * i)] = row_w + row_i;
+    planes[std::size_t(2 * i + 1)] = row_w - row_i;
+  }
+  for (glm::vec4& p : planes) p /= std::max(glm::length(glm::vec3(p)), 1e-20f);
 
   std::vector<Layer> opaque, layers;
   for (const ShapeDraw& s : shapes) {
@@ -191,9 +199,17 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, GL
     if (!finite(s.model) || !std::isfinite(s.color.a)) continue;
     const glm::vec3 c = glm::vec3(s.model * glm::vec4(g.center, 1.0f));
     const glm::mat3 m3(s.model);
+    const float det = glm::determinant(m3);
+    if (!(std::abs(det) > 1e-30f)) continue;  // a flattened shape shows nothing (and has no normal matrix)
     const float scale = std::max({glm::length(m3[0]), glm::length(m3[1]), glm::length(m3[2])});
     const float r = g.radius * scale;
     const float dist = glm::length(c - eye);
+    bool outside = false;
+    for (const glm::vec4& p : planes) outside = outside || glm::dot(glm::vec3(p), c) + p.w < -r;
+    if (outside) {
+      ++m_stats.culled;
+      continue;
+    }
     if (s.color.a >= 0.999f) {
       opaque.push_back({dist - r, s.id, 1, &s, &g});
     } else if (s.color.a > 0.0f) {
@@ -216,11 +232,6 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, GL
   glUniform1f(m_u_noise_frequency, look.noise_frequency);
   glUniform1ui(m_u_seed, look.noise_seed);
   glUniform3f(m_u_ink, look.ink.r, look.ink.g, look.ink.b);
-  glUniform3f(m_u_paper_inv, 1.0f / std::max(paper_base.r, 1e-3f), 1.0f / std::max(paper_base.g, 1e-3f),
-              1.0f / std::max(paper_base.b, 1e-3f));
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, paper_tex);
-  glUniform1i(m_u_paper, 0);
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

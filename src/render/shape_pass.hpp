@@ -7,7 +7,8 @@
 // buffers of ids absent from a frame's list are freed in that frame. A mesh whose indices
 // point past its vertices is refused (not drawn, counted in ShapePassStats::rejected);
 // missing or mismatched normals are recomputed (area-weighted) at upload; non-finite
-// positions are left to the clipper and ignored by the bounds.
+// positions are left to the clipper and ignored by the bounds. A shape with a non-finite
+// or singular model matrix, or a non-finite opacity, is not drawn.
 //
 // Order (per frame): opaque shapes first, front faces only, depth written, front to back
 // (cheap early depth rejection on llvmpipe). Then the transparent ones, depth tested but
@@ -53,6 +54,8 @@ struct ShapeDraw {
   glm::mat4 model{1.0f};  // object (mesh) units to world; animation moves shapes without re-upload
 };
 
+// Per frame. Drawing counters (shapes_drawn, triangles, layers, culled) are those of this
+// frame's 3D pass: zero when the sheet already held the picture (RenderStats::shapes_rendered).
 struct ShapePassStats {
   std::size_t shapes_drawn = 0;
   std::size_t triangles = 0;      // triangles of the shapes drawn (each shape once)
@@ -62,12 +65,13 @@ struct ShapePassStats {
   std::size_t resident = 0;       // meshes held on the GPU after this frame
   std::size_t rejected = 0;       // shapes refused (bad indices)
   std::size_t duplicates = 0;     // repeated ids skipped
+  std::size_t culled = 0;         // outside the view frustum
 };
 
 // Per-shape material constants, documented at their use in shaders/shape.frag.
 struct ShapeLook {
-  float outline_px = 1.6f;             // contour band width
-  float highlight_outline_px = 3.0f;
+  float outline_px = 2.0f;             // contour band width
+  float highlight_outline_px = 3.5f;
   float highlight_lift = 0.2f;         // mix toward white of a highlighted shape's colour
   float noise_frequency = 0.55f;       // mottling lattice cells per object unit (um)
   std::uint32_t noise_seed = 1;
@@ -86,9 +90,9 @@ public:
   // when nothing changed (a map walk).
   void sync(std::span<const ShapeDraw> shapes);
   // Draws the synced shapes into the bound framebuffer (viewport already set), which must
-  // have a depth buffer cleared by the caller. paper_tex: the sheet's paper (same size as
-  // the viewport), paper_base: its base colour (display-encoded).
-  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, GLuint paper_tex, glm::vec3 paper_base);
+  // have a depth buffer cleared by the caller. Shapes whose bounding sphere is outside the
+  // view frustum are skipped (ShapePassStats::culled).
+  void draw(std::span<const ShapeDraw> shapes, const Camera& camera);
 
   const ShapePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -111,7 +115,7 @@ private:
   bool m_ready = false;
   GlProgram m_program;
   GLint m_u_model_view = -1, m_u_projection = -1, m_u_normal = -1, m_u_noise_frequency = -1, m_u_seed = -1,
-        m_u_color = -1, m_u_ink = -1, m_u_outline = -1, m_u_paper = -1, m_u_paper_inv = -1;
+        m_u_color = -1, m_u_ink = -1, m_u_outline = -1;
   std::map<std::uint32_t, GpuMesh> m_meshes;
   std::uint64_t m_frame = 0;
   std::vector<float> m_scratch;

@@ -185,7 +185,9 @@ void Editor::commit_region(const CommittedRegion& c) {
 }
 
 void Editor::select_tool(Tool t) {
-  if (m_tool == Tool::brush && t != Tool::brush) m_brush.commit_now();
+  // The eraser tool carves a region being painted (like the pen's eraser end), so picking
+  // it does not commit the region; any other tool does.
+  if (m_tool == Tool::brush && t != Tool::brush && t != Tool::eraser) m_brush.commit_now();
   m_tool = t;
   m_live.clear();
   if (!tool_is_implemented(t)) log::info(std::string("tool '") + tool_name(t) + "' is not available yet");
@@ -232,6 +234,12 @@ void Editor::apply(const PointerEvent& e) {
 
   if (m_tool == Tool::brush) {
     m_brush.apply(e);  // the eraser end carves the live region
+    return;
+  }
+  if (m_tool == Tool::eraser && m_brush.has_live_region()) {
+    PointerEvent carve = e;
+    carve.eraser = true;
+    m_brush.apply(carve);
     return;
   }
   const bool erasing = e.eraser || m_tool == Tool::eraser;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
+#include <system_error>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -165,24 +168,93 @@ RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const 
   return s;
 }
 
+namespace {
+
+// The skeletons of the parts that cannot reuse `previous`'s, two parts at a time: the
+// calling thread takes the even ones of the list, a second thread the odd ones. Each part
+// is independent (region_to_skeleton keeps its buffers per thread), so the result does not
+// depend on the thread timing. false when cancelled.
+bool skeletonise_parts(const Shape& shape, const JobControl& control, const ShapeField* previous,
+                       std::vector<std::optional<Skeleton2D>>& out) {
+  out.assign(shape.parts.size(), std::nullopt);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < shape.parts.size(); ++i)
+    if (!(previous && i < previous->parts.size() && same_part(previous->parts[i].source, shape.parts[i])))
+      todo.push_back(i);
+  std::vector<char> failed(todo.size(), 0);
+  // The helper thread reports no progress, so the callback never runs concurrently.
+  JobControl quiet = control;
+  quiet.progress = {};
+  auto work = [&](std::size_t first) {
+    const JobControl& ctl = first == 0 ? control : quiet;
+    for (std::size_t k = first; k < todo.size(); k += 2) {
+      const ShapePart& part = shape.parts[todo[k]];
+      if (ctl.cancelled()) {
+        failed[k] = 1;
+        return;
+      }
+      auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, ctl));
+      if (!skel) {
+        failed[k] = 1;
+        return;
+      }
+      centre_branch_vertices(*skel, part.region);
+      out[todo[k]] = std::move(*skel);
+    }
+  };
+  std::exception_ptr error;
+  std::thread helper;
+  if (todo.size() >= 2) {
+    try {
+      helper = std::thread([&] {
+        try {
+          work(1);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
+    } catch (const std::system_error&) {
+      // No thread to be had: the calling thread does the odd parts too (below).
+    }
+  }
+  const bool threaded = helper.joinable();
+  try {
+    if (threaded) {
+      work(0);
+    } else {
+      work(0);
+      work(1);
+    }
+  } catch (...) {
+    if (threaded) helper.join();
+    throw;
+  }
+  if (threaded) helper.join();
+  if (error) std::rethrow_exception(error);
+  for (char f : failed)
+    if (f) return false;
+  return true;
+}
+
+}  // namespace
+
 std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
                                             const ShapeField* previous) {
   ShapeField out;
   out.parts.reserve(shape.parts.size());
   std::vector<glm::vec3> points;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  std::vector<std::optional<Skeleton2D>> skeletons;
+  if (!skeletonise_parts(shape, control, previous, skeletons)) return std::nullopt;
   for (std::size_t i = 0; i < shape.parts.size(); ++i) {
     if (control.cancelled()) return std::nullopt;
     const ShapePart& part = shape.parts[i];
     PartGeometry g;
     g.source = part;
-    if (previous && i < previous->parts.size() && same_part(previous->parts[i].source, part)) {
-      g.skeleton = previous->parts[i].skeleton;
+    if (skeletons[i]) {
+      g.skeleton = std::move(*skeletons[i]);
     } else {
-      auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, control));
-      if (!skel) return std::nullopt;
-      centre_branch_vertices(*skel, part.region);
-      g.skeleton = std::move(*skel);
+      g.skeleton = previous->parts[i].skeleton;
     }
     const Skeleton2D& sk = g.skeleton;
     g.points.resize(sk.points.size());

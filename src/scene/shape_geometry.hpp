@@ -47,6 +47,10 @@
 // a part whose input (frame and stamps) is unchanged, bit for bit, at the same index
 // keeps its skeleton instead of re-skeletonising it. The result is identical either way.
 //
+// Threads: when two or more parts need a skeleton, a second thread skeletonises every
+// other one (parts are independent; the result is the same as on one thread). Only the
+// calling thread reports progress.
+//
 // Outputs: ShapeField.field (all parts), and per part its skeleton (plane coordinates and
 // world points), its primitive range in field.primitives() (add order: part by part) and
 // the union of its primitives' support boxes. A part whose region is empty, fully erased

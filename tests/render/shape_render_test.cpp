@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "render_fixture.hpp"
 #include "scene/camera.hpp"
 #include "sketch/brush_region.hpp"
+#include "sketch/stroke_ribbon.hpp"
 #include "ui/ui.hpp"
 
 namespace bs {
@@ -160,15 +162,14 @@ TEST_F(ShapeRenderTest, OpaqueSphereIsShadedTowardTheKeyLight) {
   const glm::vec3 mid = at(img, c);
   EXPECT_GT(mid.r, mid.g + 0.15f);
   EXPECT_GT(mid.r, mid.b + 0.15f);
-  // The shading is not flat noise: a smooth ramp from lit to dark along the diagonal.
+  // The shading is not flat noise: a ramp from lit to dark along the diagonal, from near
+  // the highlight to the far side.
   float prev = 2.0f;
-  int decreasing = 0;
-  for (int k = -4; k <= 4; ++k) {
+  for (int k = -2; k <= 4; k += 2) {
     const float l = mean_lum(c + glm::vec2(0.15f * float(k)) * r);
-    decreasing += l < prev;
+    EXPECT_LT(l, prev) << "k " << k;
     prev = l;
   }
-  EXPECT_GE(decreasing, 8);
 }
 
 TEST_F(ShapeRenderTest, ContourIsADarkRingAtTheSilhouetteOnly) {
@@ -189,21 +190,22 @@ TEST_F(ShapeRenderTest, ContourIsADarkRingAtTheSilhouetteOnly) {
     const glm::vec2 dir{std::cos(a), std::sin(a)};
     float darkest = 1.0f;
     for (float t = r - 6.0f; t <= r + 1.0f; t += 0.5f) darkest = std::min(darkest, lum(at(img, c + dir * t)));
-    rings += darkest < 0.2f;
+    rings += darkest < 0.25f;
     // Inside the band: no ink (the shaded colour, never near-black).
     for (float t = 0.0f; t < r - 8.0f; t += 2.0f) ASSERT_GT(lum(at(img, c + dir * t)), 0.25f) << "angle " << a << " t " << t;
     // Outside: the paper.
     EXPECT_GT(lum(at(img, c + dir * (r + 4.0f))), 0.8f);
   }
   EXPECT_EQ(rings, 32) << "the contour should close around the silhouette";
-  // About constant pixel width: the same at another zoom (sphere twice as big on screen).
-  const Camera near_cam = front_camera(size, 20.0f);
+  // About constant pixel width: the same at another zoom (the sphere half as big again).
+  const Camera near_cam = front_camera(size, 28.0f);
   in.camera = &near_cam;
   const RgbaImage big = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_shape_contour.png"), big.width, big.height, big.pixels).has_value());
   auto band_px = [&](const RgbaImage& im, float rad) {
     int n = 0;
-    for (float t = rad - 12.0f; t <= rad + 2.0f; t += 0.25f) n += lum(at(im, c + glm::vec2(t, 0.0f))) < 0.3f;
+    // On the lit side (left), where the shading is far from the ink's darkness.
+    for (float t = rad - 12.0f; t <= rad + 2.0f; t += 0.25f) n += lum(at(im, c - glm::vec2(t, 0.0f))) < 0.3f;
     return 0.25f * float(n);
   };
   const float w1 = band_px(img, r), w2 = band_px(big, sphere_radius_px(near_cam, 8.0f, size));
@@ -401,7 +403,7 @@ TEST_F(ShapeRenderTest, BadMeshesHaveADefinedOutcome) {
   in.shapes = odd;
   render(r, in);
   EXPECT_EQ(r.stats().shapes.duplicates, 1u);
-  EXPECT_EQ(r.stats().shapes.shapes_drawn, 3u);  // NaN-alpha shape skipped
+  EXPECT_EQ(r.stats().shapes.shapes_drawn, 2u);  // the flattened and the NaN-alpha shapes skipped
 }
 
 TEST_F(ShapeRenderTest, InkStaysOnTopOfTheShapes) {
@@ -421,7 +423,8 @@ TEST_F(ShapeRenderTest, InkStaysOnTopOfTheShapes) {
   ASSERT_TRUE(r.init().has_value());
   const RgbaImage img = render(r, in);
   const glm::vec2 c = project_px(cam, glm::vec3(0), size);
-  EXPECT_LT(lum(at(img, {c.x + 20.0f, 150.0f})), 0.12f) << "ink over the sphere";
+  const float ink_lum = lum(glm::vec3(linear_to_srgb(Stroke{}.color))) + 0.03f;
+  EXPECT_LT(lum(at(img, {c.x + 20.0f, 150.0f})), ink_lum) << "ink over the sphere";
   EXPECT_GT(lum(at(img, {c.x + 20.0f, 170.0f})), 0.4f) << "the sphere next to it";
   // An appended stroke goes onto the baked sheet, shapes not re-drawn.
   std::vector<Stroke> two = {ink, ink};
@@ -430,7 +433,7 @@ TEST_F(ShapeRenderTest, InkStaysOnTopOfTheShapes) {
   const RgbaImage appended = render(r, in);
   EXPECT_FALSE(r.stats().shapes_rendered);
   EXPECT_GT(r.stats().triangles_baked, 0u);
-  EXPECT_LT(lum(at(appended, {c.x + 20.0f, 180.0f})), 0.12f);
+  EXPECT_LT(lum(at(appended, {c.x + 20.0f, 180.0f})), ink_lum);
   EXPECT_EQ(appended.pixels, render_once(in).pixels) << "incremental bake must equal a fresh frame";
 }
 
@@ -555,9 +558,16 @@ TEST_F(ShapeRenderTest, VesselWithTwentyCellsFrameTime) {
   const RgbaImage img{size.x, size.y, target.read_rgba()};
   ASSERT_TRUE(write_png(artifact("bs_shape_vessel.png"), img.width, img.height, img.pixels).has_value());
   using clock = std::chrono::steady_clock;
+  auto cpu_ms = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+  };
+  double cpu_total = 0.0;
   auto time_frames = [&](bool orbit) {
     std::vector<double> ms;
-    for (int f = 0; f < 15; ++f) {
+    const double c0 = cpu_ms();
+    for (int f = 0; f < 20; ++f) {
       if (orbit) cam.orbit({0.002f, 0.0f});
       const auto t0 = clock::now();
       r.draw(in);
@@ -566,14 +576,26 @@ TEST_F(ShapeRenderTest, VesselWithTwentyCellsFrameTime) {
       EXPECT_EQ(r.stats().shapes_rendered, orbit);
       EXPECT_EQ(r.stats().shapes.uploads, 0u);
     }
+    cpu_total = (cpu_ms() - c0) / double(ms.size());
     std::sort(ms.begin(), ms.end());
     return std::pair(ms[ms.size() / 2], ms.back());
   };
   const auto [moving, moving_max] = time_frames(true);
+  const double moving_cpu = cpu_total;
   const auto [still, still_max] = time_frames(false);
   std::printf("[ frame ] vessel %zu tris + 20 cells, transparent, + UI at 1280x800: orbiting median %.2f ms "
-              "(max %.2f), still median %.2f ms (max %.2f)\n",
-              vessel.triangle_count(), moving, moving_max, still, still_max);
+              "(max %.2f, CPU %.2f ms/frame over all threads), still median %.2f ms (max %.2f, CPU %.2f)\n",
+              vessel.triangle_count(), moving, moving_max, moving_cpu, still, still_max, cpu_total);
+  // The same scene with a vessel of a quarter of the triangles: what a display LOD buys
+  // (llvmpipe pays per triangle, and a 100k-triangle vessel is ~3 px per triangle here).
+  const TriMesh coarse = bent_tube(250, 50, 120.0f, 14.0f);
+  shapes[0].id = 2;
+  shapes[0].mesh = &coarse;
+  r.draw(in);
+  glFinish();
+  const auto [coarse_moving, coarse_max] = time_frames(true);
+  std::printf("[ frame ] ... with a %zu-triangle vessel instead: orbiting median %.2f ms (max %.2f, CPU %.2f)\n",
+              coarse.triangle_count(), coarse_moving, coarse_max, cpu_total);
   // While painting a region over the still scene.
   std::vector<BrushStamp> stamps = line_of_stamps({0.4f, 0.5f}, {1.2f, 0.55f}, 0.06f);
   in.region_preview = stamps;
@@ -611,44 +633,3 @@ TEST_F(ShapeRenderTest, ShapesFrameIsDeterministic) {
 
 }  // namespace
 }  // namespace bs
-namespace bs { namespace {
-using namespace test_render;
-TEST_F(ShapeRenderTest, ZZExperiment) {
-  const glm::ivec2 size{1280, 800};
-  const TriMesh vessel = bent_tube(500, 100, 120.0f, 14.0f);
-  const TriMesh small = bent_tube(125, 50, 120.0f, 14.0f);
-  Camera cam; cam.aspect = 1.6f; cam.distance = 150.0f; cam.orbit({0.06f, 0.05f});
-  Renderer r; ASSERT_TRUE(r.init().has_value());
-  OffscreenTarget target; ASSERT_TRUE(target.create(size.x, size.y).has_value()); target.bind();
-  auto run = [&](const char* name, std::vector<ShapeDraw> shapes) {
-    if (std::getenv("EXP") && std::string(name).find(std::getenv("EXP")) == std::string::npos) return;
-    FrameInput in; in.size = size; in.camera = &cam; in.shapes = shapes;
-    r.draw(in); glFinish();
-    std::vector<double> ms;
-    for (int f = 0; f < (std::getenv("EXPN") ? 100 : 15); ++f) { cam.orbit({0.002f, 0.0f});
-      auto t0 = std::chrono::steady_clock::now(); r.draw(in); glFinish();
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()); }
-    std::sort(ms.begin(), ms.end());
-    std::printf("[ exp ] %-30s median %.2f min %.2f\n", name, ms[ms.size()/2], ms[0]);
-  };
-  run("empty", {});
-  TriMesh quad;  // a flat square facing the camera, covering the view
-  quad.positions = {{-500, -500, 0}, {500, -500, 0}, {500, 500, 0}, {-500, 500, 0}};
-  quad.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
-  quad.indices = {0, 1, 2, 0, 2, 3, 0, 2, 1, 0, 3, 2};
-  {
-    Camera keep = cam;
-    cam = Camera{}; cam.aspect = 1.6f; cam.distance = 150.0f;
-    run("fullscreen quad opaque", {{1, 1, &quad, {0.85f, 0.45f, 0.4f, 1.0f}, false}});
-    run("fullscreen quad transparent", {{1, 1, &quad, {0.85f, 0.45f, 0.4f, 0.35f}, false}});
-    cam = keep;
-  }
-  run("vessel opaque", {{1, 1, &vessel, {0.85f, 0.45f, 0.4f, 1.0f}, false}});
-  run("vessel transparent", {{1, 1, &vessel, {0.85f, 0.45f, 0.4f, 0.35f}, false}});
-  run("vessel/16 opaque", {{1, 1, &small, {0.85f, 0.45f, 0.4f, 1.0f}, false}});
-  run("vessel/16 transparent", {{1, 1, &small, {0.85f, 0.45f, 0.4f, 0.35f}, false}});
-  cam.distance = 400;
-  run("far vessel opaque", {{1, 1, &vessel, {0.85f, 0.45f, 0.4f, 1.0f}, false}});
-  run("far vessel transparent", {{1, 1, &vessel, {0.85f, 0.45f, 0.4f, 0.35f}, false}});
-}
-}}

@@ -78,6 +78,9 @@ void check_golden(const std::string& name, const fs::path& trace) {
 
 TEST(ReplayGolden, BundledDemo) { check_golden("demo", fs::path(BIOSKETCH_CONTENT) / "traces" / "demo.json"); }
 
+// Shaded shapes: the branching vessel with cells inside it, partly transparent.
+TEST(ReplayGolden, CaseStudy) { check_golden("case_study", fs::path(BIOSKETCH_CONTENT) / "traces" / "case_study.json"); }
+
 TEST(ReplayGolden, EveryTraceInTheRepo) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(fs::path(BIOSKETCH_REPLAY_DIR) / "traces")) {

@@ -110,6 +110,27 @@ TEST(Editor, ToolsSelectAndUnavailableToolsDoNothing) {
   EXPECT_EQ(ed.document().ink.size(), 1u);
 }
 
+TEST(Editor, TheEraserToolCarvesARegionBeingPaintedWithoutCommittingIt) {
+  Editor ed;
+  ed.apply(ActionEvent{"tool.brush", "", 0});
+  ed.apply(pen(PointerPhase::down, 0.3f, 0.5f));
+  for (int i = 1; i <= 20; ++i) ed.apply(pen(PointerPhase::move, 0.3f + 0.02f * i, 0.5f));
+  ed.apply(pen(PointerPhase::up, 0.7f, 0.5f));
+  const auto painted = ed.brush().live_region().stamps().size();
+  ed.apply(ActionEvent{"tool.eraser", "", 0});
+  EXPECT_TRUE(ed.brush().has_live_region()) << "picking the eraser must not commit the region";
+  ed.apply(pen(PointerPhase::down, 0.5f, 0.45f));
+  ed.apply(pen(PointerPhase::move, 0.5f, 0.55f));
+  ed.apply(pen(PointerPhase::up, 0.5f, 0.55f));
+  const auto& stamps = ed.brush().live_region().stamps();
+  ASSERT_GT(stamps.size(), painted);
+  EXPECT_TRUE(stamps.back().erase);
+  EXPECT_TRUE(ed.document().shapes.empty());
+  // Lifting for longer than the commit delay commits the carved region as one shape.
+  for (int i = 0; i < 60; ++i) ed.step(0.1 + i / 60.0, 1.0 / 60);
+  EXPECT_EQ(ed.document().shapes.size(), 1u);
+}
+
 TEST(Editor, TimelinePlaysOnTheSimulationClock) {
   Editor ed;
   ed.apply(ActionEvent{"timeline.toggle", "", 0});
