@@ -62,7 +62,8 @@ commit_pause()
 # An eighth of a turn around the vessel; a side branch painted from there, starting over
 # the vessel, blends into it and leaves it toward the viewer of the first view.
 act("camera.orbit", "0.25 0", pause=0.3)
-stroke(path(lambda s: (0.46 + 0.02 * s, 0.58 + 0.26 * s), 36), pressure=0.7)
+for off in (-0.012, 0.012):
+    stroke(path(lambda s: (0.46 + off + 0.02 * s, 0.58 + 0.26 * s), 36), pressure=0.75)
 commit_pause()
 act("camera.reset", pause=0.3)
 
