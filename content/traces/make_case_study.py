@@ -3,10 +3,11 @@
 Figure 5), as far as the landed capabilities go. With the brush, a person paints a
 branching vessel in three overlapping passes, orbits the view an eighth of a turn and
 paints a side branch that blends into it, comes back to the front and paints red and white blood
-cells inside the vessel, each committed by lifting the pen for a moment.
+cells inside the vessel, each committed by lifting the pen for a moment. Then the vessel is
+filled with clones of those cells (the fill tool), and collagen fibres are sketched in the
+texture tool's frame and grown into the endless field around the vessel.
 
-Later capabilities extend this script (fibres around the vessel, the cell distribution,
-flow, the cut) rather than starting another. Run: python3 content/traces/make_case_study.py"""
+Later capabilities extend this script (flow, the cut, the story) rather than starting another. Run: python3 content/traces/make_case_study.py"""
 import json
 import math
 
@@ -78,6 +79,28 @@ for cx in (0.29, 0.7):
     cy = vessel_axis((cx - 0.14) / 0.74)[1] + 0.02
     stroke(path(lambda s: (cx + 0.015 * math.cos(7 * s) / 1.6, cy + 0.015 * math.sin(7 * s)), 16), pressure=0.7)
     commit_pause()
+
+# The cell distribution (paper 4.2, Figure 5): the vessel is chosen as the container with
+# the fill tool, and the six cells painted inside it are the exemplar it is filled from.
+act("tool.fill")
+vx, vy = vessel_axis(0.45)
+stroke([(0.14 + 0.74 * 0.45, vy), (0.14 + 0.74 * 0.45, vy)], pressure=0.6)
+act("fill.run", pause=0.4)
+
+# The collagen fibres around the vessel (paper 4.1): a small exemplar sketched in the
+# texture tool's frame (centred, half the view high: x in [0.344, 0.656], y in [0.25, 0.75]),
+# two families of wavy fibres, grown into an endless 3D field with a dolly zoom.
+act("tool.texture")
+act("texture.color", "collagen")
+for i in range(7):
+    y0 = 0.30 + 0.065 * i
+    stroke(path(lambda s: (0.36 + 0.27 * s, y0 + 0.05 * s + 0.008 * math.sin(9 * s + i)), 24),
+           pressure=0.5 + 0.05 * (i % 3))
+act("texture.color", "elastin")
+for i in range(3):
+    x0 = 0.40 + 0.08 * i
+    stroke(path(lambda s: (x0 + 0.04 * s, 0.28 + 0.42 * s + 0.0 * s), 22), pressure=0.4)
+act("texture.synthesize", pause=1.6)  # the dolly zoom takes 1.2 s
 act("tool.ink")
 
 with open(__file__.replace("make_case_study.py", "case_study.json"), "w") as f:

@@ -66,6 +66,18 @@ void register_render_steps(bench::Registry& registry) {
                   });
                 },
                 30});
+  registry.add({"fibre field frame 1280x800 (flying)",
+                "one headless frame of the fibre-field demo (a synthesized collagen and elastin field, 3 layers "
+                "in depth) while the camera flies forward through it; draw + glFinish on llvmpipe",
+                [] {
+                  auto c = make_canvas({1280, 800}, content_path("traces/fibre_field.json"));
+                  return std::function<void()>([c] {
+                    c->session->editor().apply(ActionEvent{"camera.zoom", "1.05", 0});
+                    draw_session(c->renderer, *c->session, c->size);
+                    glFinish();
+                  });
+                },
+                30});
 }
 
 }  // namespace bs::app

@@ -2,6 +2,7 @@
 
 #include "core/log.hpp"
 #include "core/paths.hpp"
+#include "scene/geometry_service.hpp"
 
 namespace bs::app {
 
@@ -118,9 +119,16 @@ void Session::sync_ui() {
   s.playing = m_editor.playing();
   s.time = m_editor.play_time();
   s.implemented_tools.clear();
-  for (Tool t : {Tool::ink, Tool::brush, Tool::eraser, Tool::texture, Tool::arrow, Tool::flow, Tool::gradient,
-                 Tool::cut, Tool::cells, Tool::navigate})
+  for (Tool t : {Tool::ink, Tool::brush, Tool::eraser, Tool::texture, Tool::fill, Tool::arrow, Tool::flow,
+                 Tool::gradient, Tool::cut, Tool::cells, Tool::navigate})
     if (tool_is_implemented(t)) s.implemented_tools.push_back(std::string("tool.") + tool_name(t));
+  // The bar shows while a container is being filled or a shape meshed (live kiosk only:
+  // the headless replay waits for both on the step they start).
+  s.progress.reset();
+  if (m_editor.fill_busy())
+    s.progress = m_editor.fill_progress();
+  else if (m_editor.geometry().busy())
+    s.progress = m_editor.geometry().progress();
   if (!(s == m_ui.state())) m_ui.set_state(s);
 }
 

@@ -8,7 +8,10 @@
 #include "input/palm_filter.hpp"
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
+#include "core/job_pool.hpp"
 #include "scene/editor.hpp"
+#include "scene/fibre_service.hpp"
+#include "scene/fill_service.hpp"
 #include "scene/geometry_service.hpp"
 
 namespace bs::bench {
@@ -41,9 +44,9 @@ Trace load_bundled(const char* rel) {
   return std::move(*t);
 }
 
-// The shapes of the bundled case study, as the person painted them (regions placed in
-// 3D, before any skeleton or mesh exists).
-std::vector<Shape> case_study_shapes() {
+// The bundled case study's document, as the person made it: regions placed in 3D,
+// exemplars, fills (user input; no skeleton, mesh or synthesized stroke is kept).
+Document case_study_document() {
   Editor editor;
   TracePlayer player(load_bundled("traces/case_study.json"));
   SimClock clock;
@@ -57,7 +60,28 @@ std::vector<Shape> case_study_shapes() {
     editor.step(clock.now(), kSimStep);
     clock.advance();
   }
-  return editor.document().shapes;
+  return editor.document();
+}
+
+std::vector<Shape> case_study_shapes() { return case_study_document().shapes; }
+
+// The case study's cell distribution from scratch: the fields of the vessel and of the
+// cells exist (the modelling steps made them), the fill runs to completion.
+struct FillInput {
+  Document doc;
+  GeometryService geometry;
+  JobPool pool{1};
+};
+
+std::size_t fill_once(FillInput& in) {
+  FillService fills(in.pool);
+  fills.sync(in.doc.fills, in.doc.shapes, in.geometry);
+  fills.wait_idle();
+  fills.collect();
+  std::size_t n = 0;
+  for (const auto& f : fills.fills()) n += f.clones.size();
+  if (n == 0) throw std::runtime_error("the case study's fill made no clone");
+  return n;
 }
 
 Shape first_of(const std::vector<Shape>& shapes, ShapeCategory c) {
@@ -98,6 +122,28 @@ void register_core_steps(Registry& registry) {
                   return std::function<void()>([cell] { create_shape(*cell); });
                 },
                 21});
+  registry.add({"3D field of fibres",
+                "the case study's collagen exemplar: 2D synthesis over 4 x 4 frames, 3D lift into depth",
+                [] {
+                  const Document doc = case_study_document();
+                  if (doc.fibres.empty()) throw std::runtime_error("the case study has no fibre field");
+                  auto field = std::make_shared<FibreField>(doc.fibres.front());
+                  return std::function<void()>([field] {
+                    if (build_fibre_geometry(*field).strokes.empty()) throw std::runtime_error("no fibres");
+                  });
+                },
+                21});
+  registry.add({"cell distribution",
+                "the case study's vessel filled from its six painted cells (iso-line analysis and synthesis)",
+                [] {
+                  auto in = std::make_shared<FillInput>();
+                  in->doc = case_study_document();
+                  if (in->doc.fills.empty()) throw std::runtime_error("the case study has no fill");
+                  in->geometry.sync(in->doc.shapes);
+                  in->geometry.wait_idle();
+                  in->geometry.collect();
+                  return std::function<void()>([in] { (void)fill_once(*in); });
+                }});
   registry.add({"trace replay (demo, core)",
                 "replay the demo trace's events through palm rejection and the editor, no drawing",
                 [] {

@@ -26,7 +26,10 @@ constexpr std::array kActions = {
     plain("tool.ink", "Ink pen: plain 2D strokes drawn on the view plane (annotations)."),
     plain("tool.brush", "Region brush: paints a 2D region turned into a 3D shape; pressure scales the brush."),
     plain("tool.eraser", "Erase brush: makes the part of a membrane under the stroke invisible."),
-    plain("tool.texture", "Texture exemplar: strokes drawn next become a stroke-field or distribution exemplar."),
+    plain("tool.texture", "Texture exemplar: opens a square exemplar frame facing the view; pen strokes drawn in it become "
+                          "the exemplar of an endless 3D field of fibres (texture.synthesize grows it)."),
+    plain("tool.fill", "Container filling: a pen tap on a shape selects it as the container (it turns see-through); "
+                       "pen strokes then paint sub-shapes inside it with the region brush; fill.run fills it."),
     plain("tool.arrow", "Arrow: a trajectory drawn from an object, sampled by drawing time."),
     plain("tool.flow", "Flow: arrows and a line inside a container define a flow field."),
     plain("tool.gradient", "Gradient triangle: a directional force on shapes of one category."),
@@ -40,6 +43,15 @@ constexpr std::array kActions = {
                "Imports a glTF/GLB mesh as a shape of the current category, centred on the camera target; the value "
                "is a path, or a name under content/assets/ (e.g. \"bacterium.glb\")."},
     plain("shape.select", "Selects the shape under the last pointer position, or clears the selection when there is none."),
+    ActionInfo{"texture.color", A::required, K::text, {}, -1e308, false,
+               "Colour of the next exemplar strokes: a palette name (ink, collagen, elastin, reticular, muscle, nerve) or "
+               "\"r g b\", linear, each in [0, 1]."},
+    plain("texture.synthesize", "Grows the exemplar being sketched into an endless 3D field of fibres (2D synthesis, 3D "
+                                "lift, layers in depth) and dolly-zooms from the sketching view into it."),
+    ActionInfo{"texture.k", A::required, K::number, {}, 1.0, false,
+               "Sets k, the size of the synthesis domain in exemplar frames along each side (default 4), of the "
+               "latest fibre field."},
+    plain("fill.run", "Fills the selected container with clones of the sub-shapes inside it (paper 4.2)."),
     plain("edit.undo", "Undoes the last scene command."),
     plain("edit.redo", "Redoes the last undone scene command."),
     plain("edit.clear", "Removes every element of the scene (undoable)."),
@@ -57,7 +69,8 @@ constexpr std::array kActions = {
     ActionInfo{"camera.orbit", A::required, K::number_pair, {}, -1e308, false,
                "Orbits the camera by \"dx dy\", in view-width units of pointer motion."},
     ActionInfo{"camera.zoom", A::required, K::number, {}, 0.0, true,
-               "Zooms by the factor (> 0); > 1 moves closer, as fingers spreading apart."},
+               "Zooms by the factor (> 0); > 1 moves closer, as fingers spreading apart; past the nearest distance "
+               "it flies forward."},
     ActionInfo{"camera.pan", A::required, K::number_pair, {}, -1e308, false,
                "Pans the camera by \"dx dy\", in view-width units of pointer motion."},
     ActionInfo{"scene.export_gltf", A::optional, K::text, {}, -1e308, false,

@@ -17,6 +17,8 @@ set(BS_SHADER_FILES
   region_stamp.frag
   region_composite.vert
   region_composite.frag
+  fibre.vert
+  fibre.frag
 )
 bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
   ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
@@ -27,12 +29,13 @@ add_library(bs_render
   ink_batch.cpp
   renderer.cpp
   shape_pass.cpp
+  fibre_pass.cpp
   region_preview.cpp
   offscreen_target.cpp
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}
 )
-# bs_scene for Camera, bs_mesh for TriMesh (both GL-free).
+# bs_scene for Camera, bs_mesh for TriMesh, bs_synth for Stroke3D (all GL-free).
 target_link_libraries(bs_render
-  PUBLIC bs_core bs_sketch bs_mesh bs_scene bs_ui PkgConfig::GLES
+  PUBLIC bs_core bs_sketch bs_mesh bs_scene bs_synth bs_ui PkgConfig::GLES
   PRIVATE PkgConfig::STB)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstring>
+#include <unordered_set>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -89,6 +91,7 @@ std::expected<void, std::string> Renderer::init() {
   m_rect = std::move(*rect);
   keep_heap_for_software_gl();
   if (auto r = m_shapes.init(); !r) return std::unexpected(r.error());
+  if (auto r = m_fibres.init(); !r) return std::unexpected(r.error());
   if (auto r = m_region.init(); !r) return std::unexpected(r.error());
   m_paper_size = m_paper.uniform("u_size");
   m_paper_seed = m_paper.uniform("u_seed");
@@ -269,8 +272,15 @@ void Renderer::ensure_sheet_depth() {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_sheet_depth);
 }
 
+bool Renderer::FibreKey::operator==(const FibreKey& o) const {
+  return id == o.id && revision == o.revision && strokes == o.strokes &&
+         std::memcmp(&field_to_world, &o.field_to_world, sizeof(glm::mat4)) == 0 &&
+         std::memcmp(&depth, &o.depth, sizeof(float)) == 0 && layers == o.layers && wrap == o.wrap;
+}
+
 bool Renderer::shapes_changed(const FrameInput& in) {
   std::vector<ShapeKey> keys;
+  std::vector<FibreKey> fibre_keys;
   glm::mat4 view{0.0f}, projection{0.0f};
   if (in.camera) {
     view = in.camera->view_matrix();
@@ -278,15 +288,40 @@ bool Renderer::shapes_changed(const FrameInput& in) {
     keys.reserve(in.shapes.size());
     for (const ShapeDraw& s : in.shapes)
       if (s.mesh && !s.mesh->empty())
-        keys.push_back({s.id, s.mesh_revision, s.mesh, s.color, s.highlighted, s.model});
+        keys.push_back({s.id, s.mesh_revision, s.mesh, s.color, s.highlighted, s.model,
+                        std::vector<glm::mat4>(s.instances.begin(), s.instances.end())});
+    for (const FibreDraw& f : in.fibres)
+      if (f.strokes && !f.strokes->empty())
+        fibre_keys.push_back({f.id, f.revision, f.strokes, f.field_to_world, f.depth, f.layers, f.wrap});
   }
-  // Without shapes the camera does not matter: orbiting an empty scene keeps the sheet.
-  if (keys.empty()) view = projection = glm::mat4(0.0f);
-  const bool changed = keys != m_shape_keys || view != m_view_key || projection != m_projection_key;
+  // Without shapes or fibres the camera does not matter: orbiting an empty scene keeps the sheet.
+  if (keys.empty() && fibre_keys.empty()) view = projection = glm::mat4(0.0f);
+  const bool changed = keys != m_shape_keys || fibre_keys != m_fibre_keys || view != m_view_key ||
+                       projection != m_projection_key;
   m_shape_keys = std::move(keys);
+  m_fibre_keys = std::move(fibre_keys);
   m_view_key = view;
   m_projection_key = projection;
   return changed;
+}
+
+void Renderer::draw_3d_with_fibres(const FrameInput& in) {
+  // ShapePass draws its opaque shapes then its transparent ones in one call; called once
+  // per half (the shapes split by its own opacity rule), it draws exactly what one call
+  // draws, with the fibres between. A repeated id keeps its first entry, as ShapePass does.
+  std::unordered_set<std::uint32_t> seen;
+  m_split_scratch.clear();
+  for (const ShapeDraw& s : in.shapes)
+    if (s.mesh && !s.mesh->empty() && seen.insert(s.id).second) m_split_scratch.push_back(s);
+  auto is_opaque = [](const ShapeDraw& s) { return s.color.a >= 0.999f; };
+  const auto opaque = std::size_t(std::stable_partition(m_split_scratch.begin(), m_split_scratch.end(), is_opaque) -
+                       m_split_scratch.begin());
+  const std::span<const ShapeDraw> all(m_split_scratch);
+  if (opaque > 0) m_shapes.draw(all.first(opaque), *in.camera);
+  m_fibres.draw(in.fibres, *in.camera, in.size);
+  if (opaque < all.size()) m_shapes.draw(all.subspan(opaque), *in.camera);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
 
 void Renderer::sync_ui(const ui::DrawList& list) {
@@ -320,6 +355,7 @@ void Renderer::sync_ui(const ui::DrawList& list) {
 void Renderer::draw(const FrameInput& in) {
   m_stats = RenderStats{};
   m_shapes.reset_frame_stats();
+  m_fibres.reset_frame_stats();
   if (!m_ready || in.size.x < 1 || in.size.y < 1) return;
   GLint target = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -335,6 +371,7 @@ void Renderer::draw(const FrameInput& in) {
   ensure_sheet(in.size);
   if (m_stats.paper_rendered) m_sheet_valid = false;
   m_shapes.sync(in.shapes);
+  m_fibres.sync(in.fibres);
   if (shapes_changed(in)) m_sheet_valid = false;
   glViewport(0, 0, in.size.x, in.size.y);
 
@@ -350,12 +387,15 @@ void Renderer::draw(const FrameInput& in) {
     m_sheet_indices = 0;
     m_sheet_valid = true;
     m_stats.sheet_rebaked = true;
-    if (!m_shape_keys.empty()) {
+    if (!m_shape_keys.empty() || !m_fibre_keys.empty()) {
       ensure_sheet_depth();
       glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
       glDepthMask(GL_TRUE);
       glClear(GL_DEPTH_BUFFER_BIT);
-      m_shapes.draw(in.shapes, *in.camera);
+      if (m_fibre_keys.empty())
+        m_shapes.draw(in.shapes, *in.camera);
+      else
+        draw_3d_with_fibres(in);
       m_stats.shapes_rendered = true;
     }
   }
@@ -385,6 +425,7 @@ void Renderer::draw(const FrameInput& in) {
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   m_stats.region = m_region.stats();
   m_stats.shapes = m_shapes.stats();
+  m_stats.fibres = m_fibres.stats();
 
   if (in.ui) {
     sync_ui(*in.ui);

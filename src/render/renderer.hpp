@@ -11,14 +11,22 @@
 // (re-uploaded when the draw list's revision changes). Straight-alpha blending, no
 // depth test; baking draws exactly what drawing directly would, pixel for pixel.
 //
-// Layers, bottom to top: paper, 3D shapes (render/shape_pass.hpp), finished ink (annotation,
-// always over the shapes), live ink, the region being painted (render/region_preview.hpp),
-// UI. The sheet holds the first three: paper + shapes + finished ink. It is re-baked when
-// the shapes' picture changes (camera, shape list, revisions, colours, highlight, model
-// matrices); appended ink still goes straight onto it. So a still 3D scene costs a sheet
+// Layers, bottom to top: paper, 3D shapes (render/shape_pass.hpp) with the fibre fields
+// (render/fibre_pass.hpp), finished ink (annotation, always over the shapes), live ink, the
+// region being painted (render/region_preview.hpp), UI. The sheet holds the first three:
+// paper + 3D + finished ink. It is re-baked when the 3D picture changes (camera, shape
+// list, revisions, colours, highlight, model matrices; fibre list, revisions,
+// field_to_world, depth, layers, wrap); appended ink still goes straight onto it. So a still 3D scene costs a sheet
 // copy per frame, like an ink-only one, while the pen paints or writes over it; a moving
-// one pays the shapes and the finished ink (no full-screen pass is added). With no shapes
-// the frame is exactly the ink-only path (no depth buffer, no 3D state).
+// one pays the shapes and the finished ink (no full-screen pass is added). With neither
+// shapes nor fibres the frame is exactly the ink-only path (no depth buffer, no 3D state).
+//
+// 3D order: opaque shapes (depth written), then the fibres (depth tested, not written),
+// then the transparent shapes. Fibres are the background of the scene (paper 6.2), so a
+// membrane is far more often in front of them than behind: drawn before the membranes,
+// they show through them, tinted, as they should. The price: a fibre in front of a
+// transparent shape is still blended under it (the membrane's blend covers it), since the
+// fibres write no depth and the two are not sorted together.
 //
 // Every GL object is created in init() or lazily in draw(), and freed in the destructor:
 // call all three on the render thread, with the context current.
@@ -27,12 +35,14 @@
 #include <expected>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <GLES3/gl3.h>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "render/fibre_pass.hpp"
 #include "render/gl_program.hpp"
 #include "render/ink_batch.hpp"
 #include "render/region_preview.hpp"
@@ -55,6 +65,7 @@ struct FrameInput {
   // view's width / height.
   const Camera* camera = nullptr;
   std::span<const ShapeDraw> shapes;  // any order; ids unique
+  std::span<const FibreDraw> fibres;  // any order; ids unique (their own id space)
 
   // The brush region being painted (empty: none): stamps in order, centres and radii in
   // view-height units (u = x_norm * region_aspect, v = y_norm).
@@ -72,6 +83,7 @@ struct RenderStats {
   std::size_t triangles_baked = 0;      // finished-ink triangles drawn into the sheet this frame
   bool shapes_rendered = false;         // the 3D pass ran this frame (else the sheet had them)
   ShapePassStats shapes;                // uploads, frees, triangles drawn, ...
+  FibrePassStats fibres;                // uploads, frees, strokes and copies drawn, ...
   RegionPreviewStats region;
 };
 
@@ -104,8 +116,11 @@ private:
   // Copies a colour texture (with its framebuffer) of the view's size onto the target.
   void copy_to(GLuint src_fbo, GLuint src_tex, GLint target_fbo);
   void sync_ui(const ui::DrawList& list);
-  // True when the shapes' picture differs from the one baked into the sheet.
+  // True when the 3D picture (shapes, fibres, camera) differs from the one baked into the
+  // sheet.
   bool shapes_changed(const FrameInput& in);
+  // The 3D pass with fibres: opaque shapes, fibres, transparent shapes.
+  void draw_3d_with_fibres(const FrameInput& in);
   void ensure_sheet_depth();
 
   bool m_ready = false;
@@ -132,11 +147,26 @@ private:
     glm::vec4 color;
     bool highlighted;
     glm::mat4 model;
+    std::vector<glm::mat4> instances;  // clones streaming in change the picture too
     bool operator==(const ShapeKey&) const = default;
   };
   std::vector<ShapeKey> m_shape_keys;
+  struct FibreKey {
+    std::uint32_t id;
+    std::uint64_t revision;
+    const std::vector<synth::Stroke3D>* strokes;
+    glm::mat4 field_to_world;
+    float depth;
+    int layers;
+    bool wrap;
+    // Bitwise on the floats: a NaN in the input must not re-bake every frame.
+    bool operator==(const FibreKey& o) const;
+  };
+  std::vector<FibreKey> m_fibre_keys;
+  std::vector<ShapeDraw> m_split_scratch;  // draw_3d_with_fibres' opaque / transparent lists
   glm::mat4 m_view_key{0.0f}, m_projection_key{0.0f};
   ShapePass m_shapes;
+  FibrePass m_fibres;
   RegionPreview m_region;
 
   InkBatch m_batch;

@@ -49,6 +49,8 @@ struct Layer {
   int pass;  // 0 back faces, 1 front faces
   const ShapeDraw* shape;
   const void* gpu;
+  const glm::mat4* model;  // s.model or one of s.instances
+  std::uint32_t instance;  // 0: the shape itself, i + 1: instances[i] (sort tie-break)
 };
 
 }  // namespace
@@ -196,33 +198,41 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
     if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
     g.drawn = m_frame;
     if (!g.valid) continue;
-    if (!finite(s.model) || !std::isfinite(s.color.a)) continue;
-    const glm::vec3 c = glm::vec3(s.model * glm::vec4(g.center, 1.0f));
-    const glm::mat3 m3(s.model);
-    const float det = glm::determinant(m3);
-    if (!(std::abs(det) > 1e-30f)) continue;  // a flattened shape shows nothing (and has no normal matrix)
-    const float scale = std::max({glm::length(m3[0]), glm::length(m3[1]), glm::length(m3[2])});
-    const float r = g.radius * scale;
-    const float dist = glm::length(c - eye);
-    bool outside = false;
-    for (const glm::vec4& p : planes) outside = outside || glm::dot(glm::vec3(p), c) + p.w < -r;
-    if (outside) {
-      ++m_stats.culled;
-      continue;
-    }
-    if (s.color.a >= 0.999f) {
-      opaque.push_back({dist - r, s.id, 1, &s, &g});
-    } else if (s.color.a > 0.0f) {
-      layers.push_back({dist + r, s.id, 0, &s, &g});
-      layers.push_back({dist - r, s.id, 1, &s, &g});
+    if (!std::isfinite(s.color.a)) continue;
+    // The shape itself, then its instances (clones of a cell share its GPU mesh): each
+    // placement is culled and sorted on its own.
+    for (std::uint32_t k = 0; k <= s.instances.size(); ++k) {
+      const glm::mat4& model = k == 0 ? s.model : s.instances[k - 1];
+      if (!finite(model)) continue;
+      const glm::vec3 c = glm::vec3(model * glm::vec4(g.center, 1.0f));
+      const glm::mat3 m3(model);
+      const float det = glm::determinant(m3);
+      if (!(std::abs(det) > 1e-30f)) continue;  // a flattened shape shows nothing (and has no normal matrix)
+      const float scale = std::max({glm::length(m3[0]), glm::length(m3[1]), glm::length(m3[2])});
+      const float r = g.radius * scale;
+      const float dist = glm::length(c - eye);
+      bool outside = false;
+      for (const glm::vec4& p : planes) outside = outside || glm::dot(glm::vec3(p), c) + p.w < -r;
+      if (outside) {
+        ++m_stats.culled;
+        continue;
+      }
+      if (s.color.a >= 0.999f) {
+        opaque.push_back({dist - r, s.id, 1, &s, &g, &model, k});
+      } else if (s.color.a > 0.0f) {
+        layers.push_back({dist + r, s.id, 0, &s, &g, &model, k});
+        layers.push_back({dist - r, s.id, 1, &s, &g, &model, k});
+      }
     }
   }
   std::sort(opaque.begin(), opaque.end(), [](const Layer& a, const Layer& b) {
-    return a.key != b.key ? a.key < b.key : a.id < b.id;
+    if (a.key != b.key) return a.key < b.key;
+    return a.id != b.id ? a.id < b.id : a.instance < b.instance;
   });
   std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) {
     if (a.key != b.key) return a.key > b.key;
     if (a.id != b.id) return a.id < b.id;
+    if (a.instance != b.instance) return a.instance < b.instance;
     return a.pass < b.pass;
   });
   if (opaque.empty() && layers.empty()) return;
@@ -244,9 +254,9 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
   auto draw_layer = [&](const Layer& l) {
     const ShapeDraw& s = *l.shape;
     const GpuMesh& g = *static_cast<const GpuMesh*>(l.gpu);
-    if (last_uniforms != &s) {
-      last_uniforms = &s;
-      const glm::mat4 mv = view * s.model;
+    if (last_uniforms != l.model) {
+      last_uniforms = l.model;
+      const glm::mat4 mv = view * *l.model;
       const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(mv)));
       glUniformMatrix4fv(m_u_model_view, 1, GL_FALSE, &mv[0][0]);
       glUniformMatrix3fv(m_u_normal, 1, GL_FALSE, &nm[0][0]);

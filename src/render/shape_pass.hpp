@@ -52,12 +52,15 @@ struct ShapeDraw {
   glm::vec4 color{0.8f, 0.8f, 0.8f, 0.6f};  // linear RGB + opacity (>= 0.999: opaque)
   bool highlighted = false;                 // selected / under the pen: thicker contour, lifted colour
   glm::mat4 model{1.0f};  // object (mesh) units to world; animation moves shapes without re-upload
+  // More placements of the same mesh and material (the clones of a container filling):
+  // each is drawn, culled and depth-sorted like the shape itself; the mesh is uploaded once.
+  std::span<const glm::mat4> instances;
 };
 
 // Per frame. Drawing counters (shapes_drawn, triangles, layers, culled) are those of this
 // frame's 3D pass: zero when the sheet already held the picture (RenderStats::shapes_rendered).
 struct ShapePassStats {
-  std::size_t shapes_drawn = 0;
+  std::size_t shapes_drawn = 0;   // placements drawn (a shape and each of its instances)
   std::size_t triangles = 0;      // triangles of the shapes drawn (each shape once)
   std::size_t layers = 0;         // draw calls (a transparent shape is 2)
   std::size_t uploads = 0;        // meshes uploaded this frame

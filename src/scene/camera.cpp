@@ -51,7 +51,11 @@ void Camera::orbit(glm::vec2 delta) {
 
 void Camera::zoom(float factor) {
   if (!(factor > 0.0f) || !std::isfinite(factor)) return;
-  distance = std::clamp(distance / factor, kMinDistance, kMaxDistance);
+  const float wanted = distance / factor;
+  // Past the nearest orbit distance the camera flies: the target moves forward by what
+  // the distance could not lose, so a pinch carries on into an endless fibre field.
+  if (wanted < kMinDistance) target += forward() * (kMinDistance - wanted);
+  distance = std::clamp(wanted, kMinDistance, kMaxDistance);
 }
 
 void Camera::pan(glm::vec2 delta) {

@@ -40,7 +40,7 @@ struct Camera {
   // Navigation, as the camera.* actions give it: deltas in view widths (a drag across
   // the whole view = 1 on either axis, see input/view_units.hpp).
   void orbit(glm::vec2 delta);
-  void zoom(float factor);   // > 1 moves closer
+  void zoom(float factor);   // > 1 moves closer; past kMinDistance the target moves forward (flying)
   void pan(glm::vec2 delta);
   void reset();
   // "front" looks down -Z, "top" down -Y, "side" down -X; false for an unknown name.

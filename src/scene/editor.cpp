@@ -1,11 +1,17 @@
 #include "scene/editor.hpp"
 
 #include <cmath>
+#include <filesystem>
 
 #include <glm/geometric.hpp>
 #include <string>
 
+#include "core/job_pool.hpp"
 #include "core/log.hpp"
+#include "implicit/scalis_kernel.hpp"
+#include "mesh/ray_cast.hpp"
+#include "scene/document_io.hpp"
+#include "scene/fill_service.hpp"
 #include "scene/geometry_service.hpp"
 #include "scene/scene_export.hpp"
 #include "scene/shape_placement.hpp"
@@ -24,7 +30,8 @@ struct ToolEntry {
 // but ignore canvas input until they exist.
 constexpr ToolEntry kTools[] = {
     {Tool::ink, "ink", true},        {Tool::brush, "brush", true},     {Tool::eraser, "eraser", true},
-    {Tool::texture, "texture", false}, {Tool::arrow, "arrow", false},   {Tool::flow, "flow", false},
+    {Tool::texture, "texture", true}, {Tool::fill, "fill", true},       {Tool::arrow, "arrow", false},
+    {Tool::flow, "flow", false},
     {Tool::gradient, "gradient", false}, {Tool::cut, "cut", false},     {Tool::cells, "cells", false},
     {Tool::navigate, "navigate", false},
 };
@@ -68,9 +75,17 @@ Editor::Editor(bool synchronous_geometry)
         g.polygonizer_threads = 2;  // the meshing job may use both cores in bursts
         return g;
       }())),
-      m_synchronous_geometry(synchronous_geometry) {}
+      m_synchronous_geometry(synchronous_geometry),
+      m_fill_pool(std::make_unique<JobPool>(1)),
+      m_fills(std::make_unique<FillService>(*m_fill_pool)) {}
 
+// m_fills is declared after m_fill_pool, so it cancels and waits for its jobs before the
+// pool's threads are joined.
 Editor::~Editor() = default;
+
+const std::vector<FillGeometry>& Editor::fill_geometry() const { return m_fills->fills(); }
+float Editor::fill_progress() const { return m_fills->progress(); }
+bool Editor::fill_busy() const { return m_fills->busy(); }
 
 void Editor::wait_for_geometry() {
   m_geometry->wait_idle();
@@ -89,7 +104,10 @@ std::uint64_t Editor::shape_mesh_revision(std::uint32_t id) const {
 
 std::expected<void, std::string> Editor::export_gltf(const std::string& path) {
   wait_for_geometry();
-  return export_scene_glb(path, m_doc, [this](std::uint32_t id) { return shape_mesh(id); });
+  m_fills->wait_idle();
+  m_fills->collect();
+  return export_scene_glb(path, m_doc,
+                          {[this](std::uint32_t id) { return shape_mesh(id); }, m_fibres.fields(), m_fills->fills()});
 }
 
 void Editor::sync_assets() {
@@ -138,6 +156,15 @@ void Editor::sync_geometry() {
   m_geometry->sync(m_doc.shapes);
   if (m_synchronous_geometry) m_geometry->wait_idle();
   m_geometry->collect();
+  sync_derived();
+}
+
+void Editor::sync_derived() {
+  m_fibres.sync(m_doc.fibres);
+  // Fills read the shapes' fields, which sync() above has just brought up to date.
+  m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry);
+  if (m_synchronous_geometry) m_fills->wait_idle();
+  m_fills->collect();
 }
 
 void Editor::commit_region(const CommittedRegion& c) {
@@ -184,12 +211,69 @@ void Editor::commit_region(const CommittedRegion& c) {
   sync_geometry();
 }
 
+bool Editor::save_scene(const std::string& path) {
+  if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);  // a failure is reported by the save itself
+  }
+  if (auto r = save_document(path, m_doc); !r) {
+    log::error("scene.save: " + r.error());
+    return false;
+  }
+  m_scene_path = path;
+  log::info("scene saved to " + path);
+  return true;
+}
+
+bool Editor::load_scene(const std::string& path) {
+  auto doc = load_document(path);
+  if (!doc) {
+    // A refused file changes nothing: the scene on the table stays as it was.
+    log::error("scene.load: " + doc.error());
+    return false;
+  }
+  m_brush.discard();
+  m_live.clear();
+  // Derived geometry is cached by (id, revision): the file's revisions come from another
+  // editing history, so they are moved past every revision this session has seen.
+  std::uint64_t seen = 0;
+  auto see = [&](const Document& d) {
+    seen = std::max(seen, d.revision);
+    for (const auto& x : d.shapes) seen = std::max(seen, x.revision);
+    for (const auto& x : d.fibres) seen = std::max(seen, x.revision);
+    for (const auto& x : d.fills) seen = std::max(seen, x.revision);
+  };
+  see(m_doc);
+  for (const auto& d : m_undo) see(d);
+  for (const auto& d : m_redo) see(d);
+  begin_edit();  // loading is undoable: the scene it replaced is one undo away
+  m_doc = std::move(*doc);
+  m_doc.revision += seen + 1;
+  for (auto& x : m_doc.shapes) x.revision += seen + 1;
+  for (auto& x : m_doc.fibres) x.revision += seen + 1;
+  for (auto& x : m_doc.fills) x.revision += seen + 1;
+  m_open_fibre = 0;
+  m_fill_container = 0;
+  m_texture_frame.reset();
+  if (m_tool == Tool::texture) open_texture_frame();
+  m_scene_path = path;
+  sync_geometry();
+  log::info("scene loaded from " + path);
+  return true;
+}
+
 void Editor::select_tool(Tool t) {
   // The eraser tool carves a region being painted (like the pen's eraser end), so picking
   // it does not commit the region; any other tool does.
-  if (m_tool == Tool::brush && t != Tool::brush && t != Tool::eraser) m_brush.commit_now();
+  const bool painting = m_tool == Tool::brush || m_tool == Tool::fill;
+  if (painting && t != Tool::brush && t != Tool::eraser) m_brush.commit_now();
   m_tool = t;
   m_live.clear();
+  // Each pick of the texture tool opens a new exemplar frame facing the current view;
+  // each pick of the fill tool starts by choosing a container.
+  m_texture_frame.reset();
+  if (t == Tool::texture) open_texture_frame();
+  if (t == Tool::fill) m_fill_container = 0;
   if (!tool_is_implemented(t)) log::info(std::string("tool '") + tool_name(t) + "' is not available yet");
 }
 
@@ -234,6 +318,14 @@ void Editor::apply(const PointerEvent& e) {
 
   if (m_tool == Tool::brush) {
     m_brush.apply(e);  // the eraser end carves the live region
+    return;
+  }
+  if (m_tool == Tool::texture && !e.eraser) {
+    apply_texture(e);
+    return;
+  }
+  if (m_tool == Tool::fill) {
+    apply_fill(e);
     return;
   }
   if (m_tool == Tool::eraser && m_brush.has_live_region()) {
@@ -370,6 +462,26 @@ bool Editor::apply(const ActionEvent& a) {
     return true;
   }
   if (a.name == "shape.import") return import_asset(a.value);
+  if (a.name == "scene.save") return save_scene(a.value.empty() ? m_scene_path : a.value);
+  if (a.name == "scene.load") return load_scene(a.value.empty() ? m_scene_path : a.value);
+  if (a.name == "texture.color") return set_texture_color(a.value);
+  if (a.name == "texture.synthesize") return synthesize_texture();
+  if (a.name == "texture.k") {
+    char* end = nullptr;
+    const float k = std::strtof(a.value.c_str(), &end);
+    if (end == a.value.c_str() || !std::isfinite(k) || k < 1.0f || m_doc.fibres.empty()) {
+      log::warn("texture.k needs a number >= 1 and a fibre field, got '" + a.value + "'");
+      return false;
+    }
+    begin_edit();
+    FibreField& f = m_doc.fibres.back();
+    f.k = std::fmin(k, 64.0f);  // synthesis clamps to 64 too
+    ++f.revision;
+    ++m_doc.revision;
+    sync_derived();
+    return true;
+  }
+  if (a.name == "fill.run") return run_fill();
   if (a.name == "shape.commit") {
     m_brush.commit_now();
     return true;
@@ -394,10 +506,14 @@ bool Editor::apply(const ActionEvent& a) {
   }
   if (a.name == "edit.clear") {
     m_brush.discard();
-    if (m_doc.ink.empty() && m_doc.shapes.empty()) return true;
+    if (m_doc.ink.empty() && m_doc.shapes.empty() && m_doc.fibres.empty() && m_doc.fills.empty()) return true;
     begin_edit();
     m_doc.ink.clear();
     m_doc.shapes.clear();
+    m_doc.fibres.clear();
+    m_doc.fills.clear();
+    m_open_fibre = 0;
+    m_fill_container = 0;
     ++m_doc.revision;
     sync_geometry();
     return true;
@@ -429,6 +545,7 @@ bool Editor::apply(const ActionEvent& a) {
 }
 
 void Editor::step(double now, double dt) {
+  m_now = now;
   m_brush.step(now);
   while (auto c = m_brush.take_committed()) commit_region(*c);
   // Meshes finished on the worker since the last step.
@@ -436,6 +553,10 @@ void Editor::step(double now, double dt) {
     if (m_synchronous_geometry) m_geometry->wait_idle();
     m_geometry->collect();
   }
+  // Clones placed since the last step (all of them when replaying synchronously).
+  if (m_fills->busy() && m_synchronous_geometry) m_fills->wait_idle();
+  m_fills->collect();
+  step_dolly(now);
   if (m_playing) m_play_time += dt;
 }
 

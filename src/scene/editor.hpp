@@ -24,13 +24,23 @@
 #include "scene/brush_tool.hpp"
 #include "scene/camera.hpp"
 #include "scene/document.hpp"
+#include "scene/fibre_service.hpp"
 #include "scene/shape.hpp"
 
 namespace bs {
 
 class GeometryService;
+class FillService;
+struct FillGeometry;
+class JobPool;
 
-enum class Tool { ink, brush, eraser, texture, arrow, flow, gradient, cut, cells, navigate };
+// The exemplar frame of the texture tool: a square in a plane facing the view.
+struct TextureFrame {
+  PlaneFrame plane;
+  glm::vec2 min{0.0f}, max{0.0f};  // plane coordinates, world units
+};
+
+enum class Tool { ink, brush, eraser, texture, fill, arrow, flow, gradient, cut, cells, navigate };
 
 const char* tool_name(Tool t);                          // "ink", "brush", ...
 std::optional<Tool> tool_from_action(std::string_view action);  // "tool.ink" -> Tool::ink
@@ -69,6 +79,17 @@ public:
   std::uint64_t shape_mesh_revision(std::uint32_t id) const;
   // Waits for meshing, then writes every shape to binary glTF; an error message on failure.
   std::expected<void, std::string> export_gltf(const std::string& path);
+  // Fibre fields as drawn: synthesized and lifted, or the exemplar being sketched.
+  const std::vector<FibreGeometry>& fibre_geometry() const { return m_fibres.fields(); }
+  // The texture tool's exemplar frame while it is open.
+  const std::optional<TextureFrame>& texture_frame() const { return m_texture_frame; }
+  glm::vec4 texture_color() const { return m_texture_color; }
+  // Clones of the container fillings, per fill (streamed in while a fill runs).
+  const std::vector<FillGeometry>& fill_geometry() const;
+  float fill_progress() const;  // [0, 1]; 1 when no fill is running
+  bool fill_busy() const;
+  // The container selected with the fill tool (0: none).
+  std::uint32_t fill_container() const { return m_fill_container; }
   Tool tool() const { return m_tool; }
   const Camera& camera() const { return m_camera; }
   void set_view_aspect(float aspect);
@@ -85,6 +106,17 @@ public:
   // the region to extend it (see commit_region).
   static constexpr float kMinExtendHitFraction = 0.05f;
   static constexpr const char* kDefaultExportPath = "out/biosketch-scene.glb";
+  // Where scene.save writes and scene.load reads without a value, until a path is given.
+  static constexpr const char* kDefaultScenePath = "out/biosketch-scene.json";
+  // The texture tool's exemplar frame: its side as a fraction of the view height, and the
+  // full width of an exemplar stroke at pressure 1 in the same unit.
+  static constexpr float kTextureFrameSide = 0.5f;
+  static constexpr float kTextureStrokeWidth = 0.006f;
+  // The dolly zoom into a synthesized field: the view angle it ends at and how long it takes.
+  static constexpr float kExploreFov = 1.15f;
+  static constexpr double kDollySeconds = 1.2;
+  // The container's opacity while it is selected for filling (its inside shows).
+  static constexpr float kContainerSeeThrough = 0.12f;
 
 private:
   void begin_edit();  // snapshot for undo before a change
@@ -93,6 +125,16 @@ private:
   void sync_geometry();
   bool import_asset(const std::string& name);
   void sync_assets();
+  bool save_scene(const std::string& path);
+  bool load_scene(const std::string& path);
+  void apply_texture(const PointerEvent& e);
+  void apply_fill(const PointerEvent& e);
+  void open_texture_frame();
+  bool synthesize_texture();
+  bool set_texture_color(const std::string& value);
+  bool run_fill();
+  void sync_derived();   // fibres and fills after a document change
+  void step_dolly(double now);
   // Removes the ink strokes under the eraser; returns how many.
   std::size_t erase_at(glm::vec2 pos, bool snapshot_first);
 
@@ -116,6 +158,23 @@ private:
   ShapeCategory m_category = ShapeCategory::vessel;
   bool m_playing = false;
   double m_play_time = 0.0;
+
+  FibreService m_fibres;
+  std::optional<TextureFrame> m_texture_frame;
+  std::uint32_t m_open_fibre = 0;  // the field the frame's strokes go to (0: a new one at the first stroke)
+  glm::vec4 m_texture_color{0.018f, 0.016f, 0.014f, 1.0f};
+  struct Dolly {
+    double start = -1.0;            // simulation time of its first step (< 0: not started)
+    float fov0 = 0.0f, fov1 = 0.0f;
+    float half_height = 0.0f;       // distance * tan(fov / 2), kept constant
+  };
+  std::optional<Dolly> m_dolly;
+  double m_now = 0.0;
+
+  std::unique_ptr<JobPool> m_fill_pool;
+  std::unique_ptr<FillService> m_fills;
+  std::uint32_t m_fill_container = 0;
+  std::string m_scene_path = kDefaultScenePath;  // the current document's file
 };
 
 }  // namespace bs

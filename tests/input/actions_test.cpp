@@ -10,14 +10,16 @@
 namespace bs {
 namespace {
 
-// The names the UI, the kiosk scripts and the traces rely on (the task's list, verbatim).
+// The names the UI, the kiosk scripts and the traces rely on (the foundation task's list,
+// verbatim, then those of later capabilities: distributions).
 const std::set<std::string> kRequired = {
-    "tool.ink", "tool.brush", "tool.eraser", "tool.texture", "tool.arrow", "tool.flow",
+    "tool.ink", "tool.brush", "tool.eraser", "tool.texture", "tool.fill", "tool.arrow", "tool.flow",
     "tool.gradient", "tool.cut", "tool.cells", "tool.navigate", "shape.category",
     "shape.commit", "shape.import", "shape.select", "edit.undo", "edit.redo", "edit.clear", "timeline.play",
     "timeline.pause", "timeline.toggle", "timeline.seek", "timeline.add_event", "mode.create",
     "mode.play", "camera.reset", "camera.preset", "camera.orbit", "camera.zoom", "camera.pan",
-    "scene.export_gltf", "scene.save", "scene.load", "kiosk.scenario", "kiosk.attract"};
+    "scene.export_gltf", "scene.save", "scene.load", "kiosk.scenario", "kiosk.attract",
+    "texture.color", "texture.synthesize", "texture.k", "fill.run"};
 
 TEST(Actions, RegistryHoldsExactlyTheRequiredNames) {
   std::set<std::string> names;
@@ -92,7 +94,8 @@ TEST(Actions, DocumentationListsEveryAction) {
     const bool action_like = dot != std::string::npos &&
                              (prefix == "tool" || prefix == "shape" || prefix == "edit" ||
                               prefix == "timeline" || prefix == "mode" || prefix == "camera" ||
-                              prefix == "scene" || prefix == "kiosk") &&
+                              prefix == "scene" || prefix == "kiosk" || prefix == "texture" ||
+                              prefix == "fill") &&
                              word.find(' ') == std::string::npos;
     if (action_like) documented.insert(word);
     at = doc.find('`', end + 1);

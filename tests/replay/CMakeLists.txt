@@ -1,7 +1,8 @@
 # End-to-end: the app binary replays traces headless (EGL surfaceless, GLES 3.0) and the
 # screenshots are checked against goldens, against each other, and against the pen path.
-add_executable(test_replay replay_test.cpp modelling_test.cpp ${CMAKE_SOURCE_DIR}/tests/util/image_compare.cpp)
-target_link_libraries(test_replay PRIVATE bs_render bs_scene bs_input bs_core bs_test_util GTest::gtest_main)
+add_executable(test_replay replay_test.cpp modelling_test.cpp distribution_test.cpp ${CMAKE_SOURCE_DIR}/tests/util/image_compare.cpp)
+target_link_libraries(test_replay PRIVATE bs_render bs_scene bs_input bs_core bs_test_util GTest::gtest_main
+                      TinyGLTF::TinyGLTF)
 target_compile_definitions(test_replay PRIVATE
   BIOSKETCH_APP="$<TARGET_FILE:biosketch>"
   BIOSKETCH_REPLAY_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -14,52 +14,12 @@
 #include "scene/gltf_import.hpp"
 #include "util/mesh_checks.hpp"
 #include "util/run_process.hpp"
+#include "trace_writer.hpp"
 
 namespace bs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A trace being written: pen strokes with the brush, actions, pauses.
-class TraceWriter {
-public:
-  void action(const std::string& name, const std::string& value = "") {
-    sep();
-    m_out << "{\"t\":" << m_t << ",\"type\":\"action\",\"name\":\"" << name << "\"";
-    if (!value.empty()) m_out << ",\"value\":\"" << value << "\"";
-    m_out << "}";
-    m_t += 0.1;
-  }
-  void stroke(const std::vector<glm::vec2>& pts, float pressure = 1.0f) {
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      sep();
-      const char* phase = i == 0 ? "down" : i + 1 == pts.size() ? "up" : "move";
-      m_out << "{\"t\":" << m_t << ",\"type\":\"pen\",\"phase\":\"" << phase << "\",\"x\":" << pts[i].x
-            << ",\"y\":" << pts[i].y << ",\"p\":" << pressure << ",\"id\":" << m_id << "}";
-      m_t += 1.0 / 120;
-    }
-    ++m_id;
-    m_t += 0.1;
-  }
-  void pause(double s) { m_t += s; }
-  std::string json() const { return "{\"version\":1,\"view\":[1280,800],\"events\":[" + m_out.str() + "]}"; }
-
-private:
-  void sep() {
-    if (m_any) m_out << ",";
-    m_any = true;
-  }
-  std::ostringstream m_out;
-  double m_t = 0.1;
-  int m_id = 0;
-  bool m_any = false;
-};
-
-std::vector<glm::vec2> line(glm::vec2 a, glm::vec2 b, int n = 60) {
-  std::vector<glm::vec2> p;
-  for (int i = 0; i < n; ++i) p.push_back(a + (b - a) * (float(i) / float(n - 1)));
-  return p;
-}
 
 // Replays the trace and returns the exported meshes, in scene units (micrometres).
 std::vector<ImportedMesh> replay_and_export(const std::string& name, const TraceWriter& w) {

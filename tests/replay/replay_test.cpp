@@ -81,6 +81,10 @@ TEST(ReplayGolden, BundledDemo) { check_golden("demo", fs::path(BIOSKETCH_CONTEN
 // Shaded shapes: the branching vessel with cells inside it, partly transparent.
 TEST(ReplayGolden, CaseStudy) { check_golden("case_study", fs::path(BIOSKETCH_CONTENT) / "traces" / "case_study.json"); }
 
+TEST(ReplayGolden, FibreField) {
+  check_golden("fibre_field", fs::path(BIOSKETCH_CONTENT) / "traces" / "fibre_field.json");
+}
+
 TEST(ReplayGolden, EveryTraceInTheRepo) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(fs::path(BIOSKETCH_REPLAY_DIR) / "traces")) {

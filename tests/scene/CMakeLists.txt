@@ -20,7 +20,7 @@ add_test(NAME gltf_validator_sample
 set_tests_properties(gltf_validator_sample PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The editor: tool state machine, undo, camera actions.
-add_executable(test_scene editor_test.cpp)
+add_executable(test_scene editor_test.cpp editor_distributions_test.cpp)
 target_link_libraries(test_scene PRIVATE bs_scene bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)
 
@@ -36,3 +36,14 @@ add_executable(test_shapes
 )
 target_link_libraries(test_shapes PRIVATE bs_scene bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_shapes DISCOVERY_TIMEOUT 60)
+
+# Container fillings: a painted vessel filled with clones of painted cells (owner: fill helper).
+add_executable(test_fill fill_service_test.cpp)
+target_link_libraries(test_fill PRIVATE bs_scene bs_test_util GTest::gtest_main)
+gtest_discover_tests(test_fill DISCOVERY_TIMEOUT 60)
+
+# The scene file: save/load of the document as JSON (scene/document_io.hpp).
+add_executable(test_document_io document_io_test.cpp)
+target_link_libraries(test_document_io PRIVATE bs_scene bs_test_util nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+gtest_discover_tests(test_document_io DISCOVERY_TIMEOUT 60)

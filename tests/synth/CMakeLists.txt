@@ -7,6 +7,3 @@ add_executable(test_synth
 target_link_libraries(test_synth PRIVATE bs_synth bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_synth DISCOVERY_TIMEOUT 60)
 
-# Timings of the two synth targets (DESIGN §4); reports only, never run as a test.
-add_executable(bench_synth synth_bench.cpp)
-target_link_libraries(bench_synth PRIVATE bs_synth bs_test_util)

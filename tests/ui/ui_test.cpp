@@ -87,7 +87,7 @@ TEST(Ui, EveryButtonCentreTapsItsAction) {
     EXPECT_EQ(a->value, b.value);
     if (b.action.starts_with("tool.")) tools.insert(b.action);
   }
-  EXPECT_EQ(tools.size(), 10u);
+  EXPECT_EQ(tools.size(), 11u);
   const auto play = tap(ui, centre(ui.play_button()), view);
   ASSERT_TRUE(play.has_value());
   EXPECT_EQ(play->name, "timeline.toggle");
@@ -195,7 +195,7 @@ TEST(Ui, UnimplementedToolsAreGreyedAndInert) {
     }
     disabled += !b.enabled;
   }
-  EXPECT_EQ(disabled, 8);
+  EXPECT_EQ(disabled, 9);  // 11 tools, 2 implemented here
   // The greyed look reaches the draw list: icon lines in the disabled colour.
   const glm::vec4 grey = builtin_theme().color("icon_disabled");
   int grey_lines = 0;

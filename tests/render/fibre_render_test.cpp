@@ -1,0 +1,574 @@
+// The fibre pass (render/fibre_pass.hpp, paper 6.2), through the Renderer and on its own,
+// under ES 3.0 on llvmpipe: the look (golden image), the fade with distance, the toroidal
+// layers (seamless repeat, strokes behind the camera moved to the back), the flat preview,
+// bad input, GPU resources and the sheet cache.
+//
+// The golden is regenerated with BIOSKETCH_UPDATE_GOLDEN=1 after an intended visual
+// change: look at it before committing it.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "core/rng.hpp"
+#include "mesh/tri_mesh.hpp"
+#include "render/fibre_pass.hpp"
+#include "render/png_io.hpp"
+#include "render_fixture.hpp"
+#include "scene/camera.hpp"
+#include "synth/depth_lift.hpp"
+
+namespace bs {
+namespace {
+using namespace test_render;
+namespace fs = std::filesystem;
+
+constexpr float kH = 20.0f;  // depth period of the test fields
+const glm::ivec2 kSize{320, 240};
+
+// The frame scene/fibre_field.hpp makes for a plane facing the default camera: u right,
+// v down, depth away from the viewer (world -Z), the field's z = 0 at world z = origin_z.
+glm::mat4 facing_frame(float origin_z) {
+  glm::mat4 m(1.0f);
+  m[1] = glm::vec4(0, -1, 0, 0);
+  m[2] = glm::vec4(0, 0, -1, 0);
+  m[3] = glm::vec4(0, 0, origin_z, 1);
+  return m;
+}
+
+// Looking down -Z from (0, 0, eye_z) (the eye is at field depth origin_z - eye_z).
+Camera camera_at(float eye_z, glm::ivec2 size = kSize) {
+  Camera c;
+  c.distance = 10.0f;
+  c.target = glm::vec3(0, 0, eye_z - c.distance);
+  c.aspect = float(size.x) / float(size.y);
+  return c;
+}
+
+glm::vec2 project_px(const Camera& c, const glm::mat4& frame, glm::vec3 field, glm::ivec2 size = kSize) {
+  const glm::vec3 p = c.project(glm::vec3(frame * glm::vec4(field, 1.0f)));
+  return {p.x * float(size.x), p.y * float(size.y)};
+}
+
+float lum(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+glm::vec3 at(const RgbaImage& img, glm::vec2 px) {
+  const glm::vec2 q = glm::clamp(glm::floor(px), glm::vec2(0), glm::vec2(img.width - 1, img.height - 1));
+  return rgb(img, q);
+}
+// The darkest luminance in a (2r+1)^2 window.
+float darkest(const RgbaImage& img, glm::vec2 px, int r) {
+  float m = 1.0f;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) m = std::min(m, lum(at(img, px + glm::vec2(dx, dy))));
+  return m;
+}
+// Summed |difference| of the RGB channels (0..1 each) between two images in a window.
+float difference(const RgbaImage& a, const RgbaImage& b, glm::vec2 px, int r) {
+  float s = 0.0f;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const glm::vec3 d = glm::abs(at(a, px + glm::vec2(dx, dy)) - at(b, px + glm::vec2(dx, dy)));
+      s += d.r + d.g + d.b;
+    }
+  return s;
+}
+
+synth::Stroke3D line(glm::vec3 from, glm::vec3 to, glm::vec4 color, float width, int n = 8) {
+  synth::Stroke3D s;
+  for (int i = 0; i < n; ++i) s.points.push_back(glm::mix(from, to, float(i) / float(n - 1)));
+  s.color = color;
+  s.width = width;
+  return s;
+}
+
+// A small field in the manner of the lift (synth/depth_lift.hpp): two families of slightly
+// curved fibres, each an oblique billboard around its midpoint depth in [0, h).
+std::vector<synth::Stroke3D> fibre_field(int count, std::uint64_t seed, float spread = 25.0f, int points = 16) {
+  Rng r(seed);
+  std::vector<synth::Stroke3D> out;
+  for (int i = 0; i < count; ++i) {
+    const int family = i % 2;
+    const float angle = (family ? 0.45f : 2.2f) + float(r.normal(0.0, 0.12));
+    const glm::vec2 dir{std::cos(angle), std::sin(angle)}, nrm{-dir.y, dir.x};
+    const glm::vec2 c{float(r.uniform(-spread, spread)), float(r.uniform(-spread, spread))};
+    const float mid = float(r.uniform(0.0, kH)), slope = std::tan(float(r.uniform(-0.6, 0.6)));
+    const float length = float(r.uniform(8.0, 14.0)), bend = float(r.uniform(-0.15, 0.15));
+    synth::Stroke3D s;
+    for (int k = 0; k < points; ++k) {
+      const float t = float(k) / float(points - 1) - 0.5f;
+      const glm::vec2 p = c + t * length * dir + bend * length * (t * t - 1.0f / 12.0f) * nrm;
+      s.points.push_back({p.x, p.y, mid + t * length * slope});
+    }
+    s.color = family ? glm::vec4(0.85f, 0.62f, 0.30f, 1.0f) : glm::vec4(0.78f, 0.30f, 0.32f, 1.0f);
+    s.width = float(r.uniform(0.3, 0.45));
+    s.cluster = i;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+FrameInput fibre_frame(const Camera& cam, const FibreDraw& f, glm::ivec2 size = kSize) {
+  FrameInput in;
+  in.size = size;
+  in.camera = &cam;
+  in.fibres = std::span<const FibreDraw>(&f, 1);
+  return in;
+}
+
+fs::path golden_path(const std::string& name) { return fs::path(BIOSKETCH_RENDER_GOLDEN_DIR) / (name + ".png"); }
+
+void check_golden(const std::string& name, const RgbaImage& img) {
+  ASSERT_TRUE(write_png(artifact("bs_" + name + ".png"), img.width, img.height, img.pixels).has_value());
+  const fs::path golden = golden_path(name);
+  if (const char* u = std::getenv("BIOSKETCH_UPDATE_GOLDEN"); u && std::string(u) == "1") {
+    ASSERT_TRUE(write_png(golden, img.width, img.height, img.pixels).has_value());
+    GTEST_SKIP() << "golden updated: " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "no golden " << golden << " (run with BIOSKETCH_UPDATE_GOLDEN=1)";
+  auto expected = load_png(golden);
+  ASSERT_TRUE(expected.has_value()) << expected.error();
+  test::ImageCompareSettings s;
+  // Same Mesa, same pixels; the tolerance absorbs rasteriser rounding across Mesa versions.
+  s.channel_threshold = 10;
+  s.max_differing_fraction = 0.002;
+  s.max_mean_abs_error = 0.5;
+  s.diff_path = artifact("bs_" + name + ".diff.png");
+  const auto res = test::compare_images(img, *expected, s);
+  EXPECT_TRUE(res.passed) << name << ": " << res.message << " (diff image: " << s.diff_path << ")";
+}
+
+// A UV sphere, CCW seen from outside, for the occlusion tests.
+TriMesh sphere(float radius, int rings = 24, int segments = 32) {
+  TriMesh m;
+  for (int i = 0; i <= rings; ++i) {
+    const float th = std::numbers::pi_v<float> * float(i) / float(rings);
+    for (int j = 0; j <= segments; ++j) {
+      const float ph = 2.0f * std::numbers::pi_v<float> * float(j) / float(segments);
+      const glm::vec3 n{std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)};
+      m.positions.push_back(radius * n);
+      m.normals.push_back(n);
+    }
+  }
+  const auto w = std::uint32_t(segments + 1);
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const std::uint32_t a = std::uint32_t(i) * w + std::uint32_t(j), b = a + w;
+      m.indices.insert(m.indices.end(), {a, a + 1, b, a + 1, b + 1, b});
+    }
+  return m;
+}
+
+class FibreRenderTest : public RenderTest {
+protected:
+  // Draws with FibrePass alone onto white, with a look that keeps every copy black and
+  // full width: what is measured is where the copies are, not how they fade.
+  static RgbaImage draw_flat(std::span<const FibreDraw> fields, const Camera& cam, FibrePassStats* stats = nullptr) {
+    FibrePass pass;
+    EXPECT_TRUE(pass.init().has_value());
+    pass.look.far_ink = pass.look.near_ink = glm::vec3(0.0f);
+    pass.look.far_opacity = 1.0f;
+    pass.look.far_width = 1.0f;
+    pass.look.lighten_power = 1000.0f;
+    pass.look.near_fade = 1e-4f;
+    OffscreenTarget target;
+    EXPECT_TRUE(target.create(kSize.x, kSize.y).has_value());
+    target.bind();
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    pass.reset_frame_stats();
+    pass.sync(fields);
+    pass.draw(fields, cam, kSize);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    if (stats) *stats = pass.stats();
+    return {kSize.x, kSize.y, target.read_rgba()};
+  }
+};
+
+TEST(FibreCopies, AreTheLayerCopiesOfDepthLift) {
+  // fibre_copy_shift (mirrored by shaders/fibre.vert) places the same copies as
+  // synth::stroke_layer_shift over the layers, the window starting at max(camera, 0).
+  Rng r(3);
+  for (int trial = 0; trial < 500; ++trial) {
+    const float h = float(r.uniform(0.5, 30.0));
+    const int L = 1 + int(r.uniform(0.0, 6.0));
+    const float z = float(r.uniform(-2.0 * h, 3.0 * h));
+    const float cam = trial % 3 == 0 ? -float(r.uniform(0.0, 50.0)) : float(r.uniform(0.0, 200.0));
+    const float w0 = std::max(cam, 0.0f);
+    std::vector<float> ours;
+    for (int k = 0; k < L; ++k) ours.push_back(z + fibre_copy_shift(z, k, cam, h, L, true));
+    std::vector<float> theirs;
+    for (int l = 0; l < L; ++l) theirs.push_back(z + synth::stroke_layer_shift(z, l, w0, h, L));
+    std::sort(theirs.begin(), theirs.end());
+    ASSERT_TRUE(std::is_sorted(ours.begin(), ours.end()));
+    for (int k = 0; k < L; ++k) {
+      // Copy k lies in slab k of the window.
+      EXPECT_GE(ours[std::size_t(k)], w0 + float(k) * h - 1e-3f * h);
+      EXPECT_LT(ours[std::size_t(k)], w0 + float(k + 1) * h + 1e-3f * h);
+      // A copy exactly on a slab boundary may sit on either side of it in float.
+      const float d = std::abs(ours[std::size_t(k)] - theirs[std::size_t(k)]);
+      EXPECT_TRUE(d < 1e-3f * h || std::abs(d - float(L) * h) < 1e-3f * h) << "trial " << trial << " k " << k;
+    }
+  }
+  EXPECT_EQ(fibre_copy_shift(3.0f, 2, 10.0f, 5.0f, 4, false), 0.0f);
+  EXPECT_EQ(fibre_copy_shift(3.0f, 2, 10.0f, 0.0f, 4, true), 0.0f);
+  EXPECT_EQ(fibre_copy_shift(3.0f, 2, 10.0f, 5.0f, 0, true), 0.0f);
+}
+
+TEST_F(FibreRenderTest, GoldenFibreField) {
+  // Inside the field (eye at field depth 10 of a 20-deep period, 4 layers): near fibres
+  // wide, coloured, black-outlined; far ones thin, pale and grey.
+  const auto strokes = fibre_field(160, 11);
+  const Camera cam = camera_at(10.0f);
+  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  const RgbaImage img = render(r, fibre_frame(cam, f));
+  EXPECT_EQ(r.stats().fibres.fields_drawn, 1u);
+  EXPECT_EQ(r.stats().fibres.strokes_drawn, 160u);
+  EXPECT_EQ(r.stats().fibres.instances, 640u);
+  EXPECT_EQ(r.stats().fibres.uploads, 1u);
+  EXPECT_TRUE(r.stats().shapes_rendered);
+  check_golden("fibre_field", img);
+}
+
+TEST_F(FibreRenderTest, NearStrokeIsDarkerAndMoreOpaqueThanTheSameStrokeFarAway) {
+  // One layer, the eye at field depth 10: a stroke 4 units ahead, and the same stroke
+  // scaled about the eye to 18 units ahead (same size on screen, before the distance
+  // thinning), each drawn alone.
+  const Camera cam = camera_at(10.0f);
+  const glm::mat4 frame = facing_frame(20.0f);
+  const glm::vec4 red{0.8f, 0.1f, 0.1f, 1.0f};
+  auto scaled = [&](float rel) {
+    const float k = rel / 4.0f;
+    return std::vector<synth::Stroke3D>{
+        line({-1.2f * k, -0.3f * k, 10.0f + rel}, {1.2f * k, -0.3f * k, 10.0f + rel}, red, 0.25f * k)};
+  };
+  const auto near = scaled(4.0f), far = scaled(18.0f);
+  const std::vector<synth::Stroke3D> none;
+  FibreDraw fn{1, 1, &near, frame, kH, 1, true}, ff{1, 2, &far, frame, kH, 1, true};
+  const RgbaImage img_near = render_once(fibre_frame(cam, fn));
+  const RgbaImage img_far = render_once(fibre_frame(cam, ff));
+  FrameInput blank;
+  blank.size = kSize;
+  const RgbaImage paper = render_once(blank);
+  const glm::vec2 c = project_px(cam, frame, {0.0f, -0.3f, 14.0f});
+  ASSERT_NEAR(glm::distance(c, project_px(cam, frame, {0.0f, -0.3f * 4.5f, 28.0f})), 0.0f, 0.5f);
+  // Centre: the stroke's own red near, lightened toward white far away.
+  const glm::vec3 cn = at(img_near, c), cf = at(img_far, c);
+  EXPECT_GT(cn.r, cn.g + 0.3f) << "near centre " << cn.r << " " << cn.g;
+  EXPECT_GT(lum(cf), lum(cn) + 0.2f);
+  // Outline: black near, much lighter far away.
+  const float dn = darkest(img_near, c, 12), df = darkest(img_far, c, 12);
+  EXPECT_LT(dn, 0.15f);
+  EXPECT_GT(df, dn + 0.3f);
+  // Opacity and width: far away it changes the paper much less.
+  const float on = difference(img_near, paper, c, 12), of = difference(img_far, paper, c, 12);
+  EXPECT_GT(on, 4.0f * of) << "near " << on << " far " << of;
+  EXPECT_GT(of, 0.0f) << "the far stroke is faint, not gone";
+}
+
+TEST_F(FibreRenderTest, MovingForwardByOnePeriodIsSeamless) {
+  const auto strokes = fibre_field(160, 11);
+  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  const Camera a = camera_at(10.0f), b = camera_at(10.0f - kH), half = camera_at(10.0f - 0.5f * kH);
+  const RgbaImage ia = render(r, fibre_frame(a, f));
+  const RgbaImage ib = render(r, fibre_frame(b, f));
+  const RgbaImage ih = render(r, fibre_frame(half, f));
+  ASSERT_TRUE(write_png(artifact("bs_fibre_forward_h.png"), ib.width, ib.height, ib.pixels).has_value());
+  test::ImageCompareSettings s;
+  s.channel_threshold = 10;
+  s.max_differing_fraction = 0.002;
+  s.max_mean_abs_error = 0.5;
+  s.diff_path = artifact("bs_fibre_forward_h.diff.png");
+  const auto same = test::compare_images(ib, ia, s);
+  EXPECT_TRUE(same.passed) << same.message;
+  // Half a period is a different picture (the test can tell pictures apart).
+  s.diff_path.clear();
+  const auto other = test::compare_images(ih, ia, s);
+  EXPECT_FALSE(other.passed);
+  EXPECT_GT(other.differing_fraction, 0.03);
+}
+
+TEST_F(FibreRenderTest, StrokeBehindTheCameraMovesToTheDeepestLayer) {
+  // Eye at field depth 10, h = 20, 4 layers: window [10, 90). A stroke at depth 9 (just
+  // behind the eye) has copies at 29, 49, 69 and, moved from behind the camera, 89.
+  const Camera cam = camera_at(10.0f);
+  const glm::mat4 frame = facing_frame(20.0f);
+  const std::vector<synth::Stroke3D> strokes{line({-2, -6, 9}, {2, -6, 9}, glm::vec4(0, 0, 0, 1), 1.0f)};
+  FibreDraw f{1, 1, &strokes, frame, kH, 4, true};
+  FibrePassStats stats;
+  const RgbaImage img = draw_flat(std::span<const FibreDraw>(&f, 1), cam, &stats);
+  ASSERT_TRUE(write_png(artifact("bs_fibre_behind.png"), img.width, img.height, img.pixels).has_value());
+  EXPECT_EQ(stats.instances, 4u);
+  for (float z : {29.0f, 49.0f, 69.0f, 89.0f})
+    EXPECT_LT(darkest(img, project_px(cam, frame, {0, -6, z}), 1), 0.3f) << "copy at " << z;
+  // Nothing beyond the window (109), nothing between the copies.
+  EXPECT_GT(darkest(img, project_px(cam, frame, {0, -6, 109}), 0), 0.95f);
+  EXPECT_GT(darkest(img, project_px(cam, frame, {0, -6, 37}), 0), 0.95f);
+  // Through the Renderer (the real fade): the deepest copy is faint but drawn.
+  FrameInput blank;
+  blank.size = kSize;
+  const RgbaImage paper = render_once(blank);
+  const RgbaImage real = render_once(fibre_frame(cam, f));
+  EXPECT_GT(difference(real, paper, project_px(cam, frame, {0, -6, 89}), 3), 0.05f);
+}
+
+TEST_F(FibreRenderTest, WrapOffDrawsExactlyOneCopyAsGiven) {
+  // Eye in front of the field (field depth -10): strokes at depth 5.
+  const Camera cam = camera_at(10.0f);
+  const glm::mat4 frame = facing_frame(0.0f);
+  const std::vector<synth::Stroke3D> strokes{line({-2, -3, 5}, {2, -3, 5}, glm::vec4(0, 0, 0, 1), 0.5f),
+                                             line({-2, 3, 5}, {2, 3, 5}, glm::vec4(0, 0, 0, 1), 0.5f)};
+  FibreDraw flat{1, 1, &strokes, frame, kH, 4, false};
+  FibrePassStats stats;
+  const RgbaImage img = draw_flat(std::span<const FibreDraw>(&flat, 1), cam, &stats);
+  EXPECT_EQ(stats.instances, 2u);
+  EXPECT_EQ(stats.layers, 1u);
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, -3, 5}), 1), 0.3f);
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, 3, 5}), 1), 0.3f);
+  EXPECT_GT(darkest(img, project_px(cam, frame, {0, -3, 25}), 1), 0.95f);
+  // With wrap the copy one period deeper is there (the check above can fail).
+  FibreDraw wrapped = flat;
+  wrapped.wrap = true;
+  const RgbaImage img2 = draw_flat(std::span<const FibreDraw>(&wrapped, 1), cam, &stats);
+  EXPECT_EQ(stats.instances, 8u);
+  EXPECT_LT(darkest(img2, project_px(cam, frame, {0, -3, 25}), 1), 0.3f);
+  // The preview through the Renderer is the full material: black outline, coloured middle.
+  const std::vector<synth::Stroke3D> green{line({-2, 0, 5}, {2, 0, 5}, glm::vec4(0.1f, 0.6f, 0.1f, 1), 0.8f)};
+  FibreDraw preview{2, 1, &green, frame, kH, 1, false};
+  const RgbaImage ip = render_once(fibre_frame(cam, preview));
+  const glm::vec2 c = project_px(cam, frame, {0, 0, 5});
+  const glm::vec3 mid = at(ip, c);
+  EXPECT_GT(mid.g, mid.r + 0.2f);
+  EXPECT_LT(darkest(ip, c, 8), 0.15f);
+}
+
+TEST_F(FibreRenderTest, BadInputIsSkippedAndTheRestIsDrawn) {
+  const Camera cam = camera_at(10.0f);
+  const glm::mat4 frame = facing_frame(0.0f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const glm::vec4 black{0, 0, 0, 1};
+  std::vector<synth::Stroke3D> mixed{line({-2, -3, 5}, {2, -3, 5}, black, 0.5f)};
+  mixed.push_back(line({-2, 0, 5}, {2, 0, 5}, black, 0.5f));
+  mixed.back().points[3].y = nan;
+  mixed.push_back(synth::Stroke3D{{{0, 1, 5}}, black, 0.5f, -1});             // one point
+  mixed.push_back(synth::Stroke3D{{{0, 1, 5}, {0, 1, 5}}, black, 0.5f, -1});  // no direction
+  mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, {nan, 0, 0, 1}, 0.5f));
+  mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, black, 0.0f));
+  mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, black, std::numeric_limits<float>::infinity()));
+  mixed.push_back(synth::Stroke3D{});  // no points
+  mixed.push_back(line({-2, 3, 5}, {2, 3, 5}, black, 0.5f));
+  const std::vector<synth::Stroke3D> empty, good{line({-2, 0, 5}, {2, 0, 5}, black, 0.5f)};
+  glm::mat4 nan_frame = frame;
+  nan_frame[3][1] = nan;
+  glm::mat4 flat_frame = frame;
+  flat_frame[2] = glm::vec4(0.0f);
+  const std::vector<FibreDraw> fields{
+      {1, 1, nullptr, frame, kH, 4, true},   {2, 1, &empty, frame, kH, 4, true},
+      {3, 1, &mixed, frame, kH, 1, true},    {3, 1, &good, frame, kH, 1, true},  // repeated id
+      {4, 1, &good, nan_frame, kH, 4, true}, {5, 1, &good, flat_frame, kH, 4, true},
+      {6, 1, &good, frame, 0.0f, 4, true},   {7, 1, &good, frame, nan, 4, true},
+      {8, 1, &good, frame, kH, 0, true},     {9, 1, &good, frame, -1.0f, -3, false},  // flat: fine
+  };
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  FrameInput in;
+  in.size = kSize;
+  in.camera = &cam;
+  in.fibres = fields;
+  const RgbaImage img = render(r, in);
+  const FibrePassStats& s = r.stats().fibres;
+  EXPECT_EQ(s.skipped_strokes, 7u);
+  EXPECT_EQ(s.duplicates, 1u);
+  EXPECT_EQ(s.skipped_fields, 5u);
+  EXPECT_EQ(s.fields_drawn, 2u);
+  EXPECT_EQ(s.strokes_drawn, 3u);  // two of field 3, one of field 9
+  EXPECT_EQ(s.resident, 7u);       // 3 to 9 (null / empty strokes hold nothing)
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, -3, 5}), 2), 0.2f);
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, 3, 5}), 2), 0.2f);
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, 0, 5}), 2), 0.2f);  // field 9
+  // A camera with NaN: nothing drawn, no crash.
+  Camera bad = cam;
+  bad.yaw = nan;
+  in.camera = &bad;
+  render(r, in);
+  EXPECT_EQ(r.stats().fibres.fields_drawn, 0u);
+}
+
+TEST_F(FibreRenderTest, BuffersAreUploadedOncePerRevisionAndFreedWithTheirId) {
+  const Camera cam = camera_at(10.0f);
+  const auto a = fibre_field(20, 1), b = fibre_field(30, 2);
+  FibreDraw fa{1, 1, &a, facing_frame(20.0f), kH, 4, true}, fb{2, 1, &b, facing_frame(20.0f), kH, 4, true};
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  OffscreenTarget target;
+  ASSERT_TRUE(target.create(kSize.x, kSize.y).has_value());
+  target.bind();
+  std::vector<FibreDraw> list{fa, fb};
+  FrameInput in;
+  in.size = kSize;
+  in.camera = &cam;
+  in.fibres = list;
+  r.draw(in);
+  EXPECT_EQ(r.stats().fibres.uploads, 2u);
+  EXPECT_EQ(r.stats().fibres.resident, 2u);
+  EXPECT_EQ(r.stats().fibres.strokes_drawn, 50u);
+  r.draw(in);
+  EXPECT_EQ(r.stats().fibres.uploads, 0u);
+  list[1].revision = 2;
+  in.fibres = list;
+  r.draw(in);
+  EXPECT_EQ(r.stats().fibres.uploads, 1u);
+  list.pop_back();
+  in.fibres = list;
+  r.draw(in);
+  EXPECT_EQ(r.stats().fibres.freed, 1u);
+  EXPECT_EQ(r.stats().fibres.resident, 1u);
+  EXPECT_EQ(r.stats().fibres.strokes_drawn, 20u);
+  in.fibres = {};
+  r.draw(in);
+  EXPECT_EQ(r.stats().fibres.freed, 1u);
+  EXPECT_EQ(r.stats().fibres.resident, 0u);
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST_F(FibreRenderTest, StillPictureStaysInTheSheetAndChangesRebake) {
+  const auto strokes = fibre_field(40, 5);
+  Camera cam = camera_at(10.0f);
+  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  OffscreenTarget target;
+  ASSERT_TRUE(target.create(kSize.x, kSize.y).has_value());
+  target.bind();
+  auto frame = [&] {
+    r.draw(fibre_frame(cam, f));
+    return r.stats();
+  };
+  EXPECT_TRUE(frame().sheet_rebaked);
+  const RenderStats still = frame();
+  EXPECT_FALSE(still.sheet_rebaked);
+  EXPECT_FALSE(still.shapes_rendered);
+  EXPECT_EQ(still.fibres.instances, 0u);
+  const RgbaImage cached{kSize.x, kSize.y, target.read_rgba()};
+  f.revision = 2;
+  EXPECT_TRUE(frame().sheet_rebaked) << "revision";
+  EXPECT_FALSE(frame().sheet_rebaked);
+  f.field_to_world[3][0] = 0.5f;
+  EXPECT_TRUE(frame().sheet_rebaked) << "field_to_world";
+  f.layers = 3;
+  EXPECT_TRUE(frame().sheet_rebaked) << "layers";
+  f.depth = 15.0f;
+  EXPECT_TRUE(frame().sheet_rebaked) << "depth";
+  f.wrap = false;
+  EXPECT_TRUE(frame().sheet_rebaked) << "wrap";
+  cam.yaw = 0.05f;
+  EXPECT_TRUE(frame().sheet_rebaked) << "camera";
+  EXPECT_FALSE(frame().sheet_rebaked);
+  // The cached copy is the picture drawn: back to the first state, re-baked, same pixels.
+  cam = camera_at(10.0f);
+  f = FibreDraw{1, 2, &strokes, facing_frame(20.0f), kH, 4, true};
+  EXPECT_TRUE(frame().sheet_rebaked);
+  const RgbaImage again{kSize.x, kSize.y, target.read_rgba()};
+  EXPECT_EQ(again.pixels, cached.pixels);
+}
+
+TEST_F(FibreRenderTest, NoDrawableFibresIsTheInkOnlyPath) {
+  // Fibre entries with nothing to draw, and a camera: the same pixels as no 3D at all,
+  // and no 3D pass.
+  const Camera cam = camera_at(10.0f);
+  const std::vector<synth::Stroke3D> empty;
+  const std::vector<FibreDraw> fields{{1, 1, nullptr, facing_frame(0.0f), kH, 4, true},
+                                      {2, 1, &empty, facing_frame(0.0f), kH, 4, true}};
+  Stroke ink;
+  for (int i = 0; i < 20; ++i) ink.samples.push_back({{0.2f + 0.03f * float(i), 0.5f}, 1.0f, 0.01 * i});
+  FrameInput plain;
+  plain.size = kSize;
+  plain.ink = std::span<const Stroke>(&ink, 1);
+  FrameInput with = plain;
+  with.camera = &cam;
+  with.fibres = fields;
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  const RgbaImage a = render_once(plain);
+  const RgbaImage b = render(r, with);
+  EXPECT_FALSE(r.stats().shapes_rendered);
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
+TEST_F(FibreRenderTest, OpaqueShapesHideFibresAndMembranesShowThem) {
+  // A sphere between the eye and the field; a dark fibre across the view behind it.
+  Camera cam;
+  cam.distance = 30.0f;
+  cam.aspect = float(kSize.x) / float(kSize.y);
+  const glm::mat4 frame = facing_frame(-6.0f);
+  const std::vector<synth::Stroke3D> strokes{line({-20, 0, 2}, {20, 0, 2}, glm::vec4(0.1f, 0.1f, 0.6f, 1), 1.2f, 24)};
+  FibreDraw f{1, 1, &strokes, frame, kH, 1, false};
+  const TriMesh ball = sphere(4.0f);
+  for (float opacity : {1.0f, 0.4f}) {
+    ShapeDraw s;
+    s.id = 1;
+    s.mesh_revision = 1;
+    s.mesh = &ball;
+    s.color = {0.9f, 0.85f, 0.7f, opacity};
+    FrameInput in;
+    in.size = kSize;
+    in.camera = &cam;
+    in.shapes = std::span<const ShapeDraw>(&s, 1);
+    const RgbaImage shapes_only = render_once(in);
+    in.fibres = std::span<const FibreDraw>(&f, 1);
+    const RgbaImage both = render_once(in);
+    const glm::vec2 centre = project_px(cam, frame, {0, 0, 2});
+    const glm::vec2 beside = project_px(cam, frame, {12, 0, 2});
+    EXPECT_GT(difference(both, shapes_only, beside, 1), 1.0f) << "opacity " << opacity;
+    if (opacity >= 1.0f)
+      EXPECT_EQ(difference(both, shapes_only, centre, 2), 0.0f) << "behind an opaque shape";
+    else
+      EXPECT_GT(difference(both, shapes_only, centre, 2), 0.5f) << "through a membrane";
+  }
+}
+
+TEST_F(FibreRenderTest, FullFieldFrameTime) {
+  // The budget case: 500 strokes x 16 points x 4 layers at 1280x800, the camera moving
+  // every frame (so every frame re-bakes the sheet). Prints the frame time (not asserted).
+  const glm::ivec2 size{1280, 800};
+  const auto strokes = fibre_field(500, 9, 40.0f, 16);
+  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  Renderer r;
+  ASSERT_TRUE(r.init().has_value());
+  OffscreenTarget target;
+  ASSERT_TRUE(target.create(size.x, size.y).has_value());
+  target.bind();
+  Camera cam = camera_at(10.0f, size);
+  r.draw(fibre_frame(cam, f, size));
+  glFinish();
+  EXPECT_EQ(r.stats().fibres.instances, 2000u);
+  using clock = std::chrono::steady_clock;
+  std::vector<double> ms;
+  for (int i = 0; i < 20; ++i) {
+    cam.target.z -= 0.4f;
+    const auto t0 = clock::now();
+    r.draw(fibre_frame(cam, f, size));
+    glFinish();
+    ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
+    ASSERT_TRUE(r.stats().sheet_rebaked);
+  }
+  std::sort(ms.begin(), ms.end());
+  std::printf("[ frame ] fibres 500 x 16 points x 4 layers at 1280x800, moving: median %.2f ms, max %.2f ms\n",
+              ms[ms.size() / 2], ms.back());
+  const RgbaImage img{size.x, size.y, target.read_rgba()};
+  ASSERT_TRUE(write_png(artifact("bs_fibre_full.png"), img.width, img.height, img.pixels).has_value());
+}
+
+}  // namespace
+}  // namespace bs
