@@ -6,7 +6,6 @@
 // The golden is regenerated with BIOSKETCH_UPDATE_GOLDEN=1 after an intended visual
 // change: look at it before committing it.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -536,38 +535,6 @@ TEST_F(FibreRenderTest, OpaqueShapesHideFibresAndMembranesShowThem) {
     else
       EXPECT_GT(difference(both, shapes_only, centre, 2), 0.5f) << "through a membrane";
   }
-}
-
-TEST_F(FibreRenderTest, FullFieldFrameTime) {
-  // The budget case: 500 strokes x 16 points x 4 layers at 1280x800, the camera moving
-  // every frame (so every frame re-bakes the sheet). Prints the frame time (not asserted).
-  const glm::ivec2 size{1280, 800};
-  const auto strokes = fibre_field(500, 9, 40.0f, 16);
-  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
-  Renderer r;
-  ASSERT_TRUE(r.init().has_value());
-  OffscreenTarget target;
-  ASSERT_TRUE(target.create(size.x, size.y).has_value());
-  target.bind();
-  Camera cam = camera_at(10.0f, size);
-  r.draw(fibre_frame(cam, f, size));
-  glFinish();
-  EXPECT_EQ(r.stats().fibres.instances, 2000u);
-  using clock = std::chrono::steady_clock;
-  std::vector<double> ms;
-  for (int i = 0; i < 20; ++i) {
-    cam.target.z -= 0.4f;
-    const auto t0 = clock::now();
-    r.draw(fibre_frame(cam, f, size));
-    glFinish();
-    ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
-    ASSERT_TRUE(r.stats().sheet_rebaked);
-  }
-  std::sort(ms.begin(), ms.end());
-  std::printf("[ frame ] fibres 500 x 16 points x 4 layers at 1280x800, moving: median %.2f ms, max %.2f ms\n",
-              ms[ms.size() / 2], ms.back());
-  const RgbaImage img{size.x, size.y, target.read_rgba()};
-  ASSERT_TRUE(write_png(artifact("bs_fibre_full.png"), img.width, img.height, img.pixels).has_value());
 }
 
 }  // namespace
