@@ -24,6 +24,10 @@ precision highp int;
 uniform vec4 u_color;           // display-encoded RGB, opacity
 uniform vec3 u_ink;             // display-encoded outline colour
 uniform float u_outline_px;     // contour band width
+// A see-through window (the container being filled, paper 4.2): view-space centre and
+// radius; the surface fades out over the outer fifth of the radius and is fully
+// transparent inside. Radius <= 0: none.
+uniform vec4 u_window;
 
 in vec3 v_view_position;
 in vec3 v_view_normal;
@@ -58,5 +62,6 @@ void main() {
   float ink = 1.0 - smoothstep(u_outline_px - 0.6, u_outline_px + 0.6, d);
   col = mix(col, u_ink, ink);
   alpha = mix(alpha, 1.0, ink) * clamp(d + 0.5, 0.0, 1.0);
+  if (u_window.w > 0.0) alpha *= smoothstep(0.8 * u_window.w, u_window.w, length(v_view_position - u_window.xyz));
   o_color = vec4(clamp(col, 0.0, 1.0), alpha);
 }

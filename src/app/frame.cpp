@@ -60,8 +60,8 @@ void draw_session(Renderer& renderer, Session& session, glm::ivec2 size_px) {
     if (!mesh || mesh->empty()) continue;  // still being meshed
     ShapeDraw d{shape.id, editor.shape_mesh_revision(shape.id), mesh, shape.color, false};
     if (editor.tool() == Tool::fill && shape.id == editor.fill_container()) {
-      // The chosen container turns see-through, so the sub-shapes painted into it show.
-      d.color.a = std::min(d.color.a, Editor::kContainerSeeThrough);
+      // The chosen container opens where it was tapped, so the sub-shapes painted into it show.
+      d.window = editor.fill_window();
       d.highlighted = true;
     }
     if (auto it = clones.find(shape.id); it != clones.end()) d.instances = it->second;

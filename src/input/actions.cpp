@@ -28,8 +28,9 @@ constexpr std::array kActions = {
     plain("tool.eraser", "Erase brush: makes the part of a membrane under the stroke invisible."),
     plain("tool.texture", "Texture exemplar: opens a square exemplar frame facing the view; pen strokes drawn in it become "
                           "the exemplar of an endless 3D field of fibres (texture.synthesize grows it)."),
-    plain("tool.fill", "Container filling: a pen tap on a shape selects it as the container (it turns see-through); "
-                       "pen strokes then paint sub-shapes inside it with the region brush; fill.run fills it."),
+    plain("tool.fill", "Container filling: a pen tap on a shape selects it as the container (a see-through window "
+                       "opens in its wall there); pen strokes then paint sub-shapes inside it with the region brush; "
+                       "fill.run fills it."),
     plain("tool.arrow", "Arrow: a trajectory drawn from an object, sampled by drawing time."),
     plain("tool.flow", "Flow: arrows and a line inside a container define a flow field."),
     plain("tool.gradient", "Gradient triangle: a directional force on shapes of one category."),

@@ -289,7 +289,7 @@ bool Renderer::shapes_changed(const FrameInput& in) {
     for (const ShapeDraw& s : in.shapes)
       if (s.mesh && !s.mesh->empty())
         keys.push_back({s.id, s.mesh_revision, s.mesh, s.color, s.highlighted, s.model,
-                        std::vector<glm::mat4>(s.instances.begin(), s.instances.end())});
+                        std::vector<glm::mat4>(s.instances.begin(), s.instances.end()), s.window});
     for (const FibreDraw& f : in.fibres)
       if (f.strokes && !f.strokes->empty())
         fibre_keys.push_back({f.id, f.revision, f.strokes, f.field_to_world, f.depth, f.layers, f.wrap});

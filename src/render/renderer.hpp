@@ -148,6 +148,7 @@ private:
     bool highlighted;
     glm::mat4 model;
     std::vector<glm::mat4> instances;  // clones streaming in change the picture too
+    glm::vec4 window;
     bool operator==(const ShapeKey&) const = default;
   };
   std::vector<ShapeKey> m_shape_keys;

@@ -23,6 +23,7 @@ bool finite(const glm::mat4& m) {
 }
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec4 v) { return finite(glm::vec3(v)) && std::isfinite(v.w); }
 
 // Area-weighted vertex normals (the cross product's length is twice the area), for meshes
 // handed over without normals. Degenerate neighbourhoods get +Z rather than NaN.
@@ -72,6 +73,7 @@ std::expected<void, std::string> ShapePass::init() {
   m_u_color = m_program.uniform("u_color");
   m_u_ink = m_program.uniform("u_ink");
   m_u_outline = m_program.uniform("u_outline_px");
+  m_u_window = m_program.uniform("u_window");
   m_ready = true;
   return {};
 }
@@ -265,6 +267,9 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
       const glm::vec4 d = linear_to_srgb(c);
       glUniform4f(m_u_color, d.r, d.g, d.b, c.a);
       glUniform1f(m_u_outline, s.highlighted ? look.highlight_outline_px : look.outline_px);
+      const bool window = s.window.w > 0.0f && finite(s.window);
+      const glm::vec3 wc = window ? glm::vec3(view * glm::vec4(glm::vec3(s.window), 1.0f)) : glm::vec3(0.0f);
+      glUniform4f(m_u_window, wc.x, wc.y, wc.z, window ? s.window.w : 0.0f);
     }
     glCullFace(l.pass == 0 ? GL_FRONT : GL_BACK);
     glBindVertexArray(g.vao);

@@ -55,6 +55,9 @@ struct ShapeDraw {
   // More placements of the same mesh and material (the clones of a container filling):
   // each is drawn, culled and depth-sorted like the shape itself; the mesh is uploaded once.
   std::span<const glm::mat4> instances;
+  // A see-through window into the shape: world centre (xyz) and radius (w); the surface is
+  // fully transparent within 0.8 w and fades out up to w. w <= 0: none.
+  glm::vec4 window{0.0f};
 };
 
 // Per frame. Drawing counters (shapes_drawn, triangles, layers, culled) are those of this
@@ -118,7 +121,7 @@ private:
   bool m_ready = false;
   GlProgram m_program;
   GLint m_u_model_view = -1, m_u_projection = -1, m_u_normal = -1, m_u_noise_frequency = -1, m_u_seed = -1,
-        m_u_color = -1, m_u_ink = -1, m_u_outline = -1;
+        m_u_color = -1, m_u_ink = -1, m_u_outline = -1, m_u_window = -1;
   std::map<std::uint32_t, GpuMesh> m_meshes;
   std::uint64_t m_frame = 0;
   std::vector<float> m_scratch;

@@ -88,8 +88,10 @@ public:
   const std::vector<FillGeometry>& fill_geometry() const;
   float fill_progress() const;  // [0, 1]; 1 when no fill is running
   bool fill_busy() const;
-  // The container selected with the fill tool (0: none).
+  // The container selected with the fill tool (0: none), and the see-through window made
+  // in it where it was tapped: world centre (xyz) and radius (w), so its inside shows.
   std::uint32_t fill_container() const { return m_fill_container; }
+  glm::vec4 fill_window() const { return m_fill_window; }
   Tool tool() const { return m_tool; }
   const Camera& camera() const { return m_camera; }
   void set_view_aspect(float aspect);
@@ -115,8 +117,10 @@ public:
   // The dolly zoom into a synthesized field: the view angle it ends at and how long it takes.
   static constexpr float kExploreFov = 1.15f;
   static constexpr double kDollySeconds = 1.2;
-  // The container's opacity while it is selected for filling (its inside shows).
-  static constexpr float kContainerSeeThrough = 0.12f;
+  // The see-through window opened in a container picked for filling, as a fraction of the
+  // view height at the tapped point (the paper makes "a small part of the container" fully
+  // transparent, so the exemplar can be drawn inside it).
+  static constexpr float kFillWindowRadius = 0.16f;
 
 private:
   void begin_edit();  // snapshot for undo before a change
@@ -174,6 +178,7 @@ private:
   std::unique_ptr<JobPool> m_fill_pool;
   std::unique_ptr<FillService> m_fills;
   std::uint32_t m_fill_container = 0;
+  glm::vec4 m_fill_window{0.0f};
   std::string m_scene_path = kDefaultScenePath;  // the current document's file
 };
 

@@ -195,8 +195,10 @@ void Editor::apply_fill(const PointerEvent& e) {
     return;
   }
   m_fill_container = 0;
+  m_fill_window = glm::vec4(0.0f);
   if (e.phase != PointerPhase::down) return;
-  // A tap picks the nearest painted shape under the pen as the container.
+  // A tap picks the nearest painted shape under the pen as the container, and opens a
+  // see-through window in its wall there.
   const Ray ray = m_camera.ray_through(e.pos);
   float best = std::numeric_limits<float>::infinity();
   for (const Shape& shape : m_doc.shapes) {
@@ -205,6 +207,8 @@ void Editor::apply_fill(const PointerEvent& e) {
     if (auto hit = ray_cast(*f, ray); hit && hit->t < best) {
       best = hit->t;
       m_fill_container = shape.id;
+      const float depth = glm::dot(hit->point - m_camera.eye(), m_camera.forward());
+      m_fill_window = glm::vec4(hit->point, kFillWindowRadius * m_camera.world_per_view_height(depth));
     }
   }
   if (m_fill_container) log::info("fill: container is shape " + std::to_string(m_fill_container));

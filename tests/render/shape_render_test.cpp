@@ -247,6 +247,37 @@ TEST_F(ShapeRenderTest, TransparentShapeLetsThePaperThrough) {
   EXPECT_EQ(between, total);
 }
 
+// The container picked for filling opens a see-through window: inside it the paper shows
+// as if the shape were not there, outside it the shape is unchanged.
+TEST_F(ShapeRenderTest, AWindowMakesTheShapeFullyTransparentLocally) {
+  const glm::ivec2 size{300, 300};
+  const Camera cam = front_camera(size);
+  const TriMesh sphere = icosphere(4, 8.0f);
+  FrameInput in;
+  in.size = size;
+  in.camera = &cam;
+  const RgbaImage paper = render_once(in);
+  ShapeDraw s{1, 1, &sphere, {0.1f, 0.3f, 0.9f, 0.6f}, false};
+  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  const RgbaImage whole = render_once(in);
+  s.window = glm::vec4(0.0f, 0.0f, 8.0f, 5.0f);  // on the front of the sphere, facing the camera
+  const RgbaImage open = render_once(in);
+  ASSERT_TRUE(write_png(artifact("bs_shape_window.png"), open.width, open.height, open.pixels).has_value());
+  // At the centre the front wall is gone and only the back wall (16 away from the window's
+  // centre) tints the paper: closer to the paper than the two walls were.
+  const glm::vec2 c = project_px(cam, glm::vec3(0), size);
+  EXPECT_LT(glm::length(at(open, c) - at(paper, c)), glm::length(at(whole, c) - at(paper, c)) - 0.03f);
+  const glm::vec2 far = project_px(cam, glm::vec3(0.0f, 7.9f, -1.0f), size);
+  EXPECT_LT(glm::length(at(open, far) - at(whole, far)), 0.02f) << "outside the window nothing changes";
+  // A window around the whole sphere leaves only the paper.
+  s.window = glm::vec4(0.0f, 0.0f, 0.0f, 20.0f);
+  const RgbaImage gone = render_once(in);
+  EXPECT_LT(glm::length(at(gone, c) - at(paper, c)), 0.01f);
+  // A non-finite window is ignored.
+  s.window = glm::vec4(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 5.0f);
+  EXPECT_EQ(render_once(in).pixels, whole.pixels);
+}
+
 TEST_F(ShapeRenderTest, NestedShapesShowThroughTheirContainer) {
   const glm::ivec2 size{320, 320};
   const Camera cam = front_camera(size, 50.0f);

@@ -183,6 +183,13 @@ TEST(FillTool, TapPicksTheContainerAndFillRunClonesTheCellsInside) {
   stroke(ed, {0.75f, 0.5f}, {0.75f, 0.5f}, 2);  // a tap on the vessel
   const std::uint32_t vessel = ed.document().shapes[0].id;
   ASSERT_EQ(ed.fill_container(), vessel);
+  // The tap opened a see-through window on the vessel's wall under the pen.
+  const glm::vec4 window = ed.fill_window();
+  ASSERT_GT(window.w, 0.0f);
+  const glm::vec3 tapped = ed.camera().project(glm::vec3(window));
+  EXPECT_NEAR(tapped.x, 0.75f, 1e-3f);
+  EXPECT_NEAR(tapped.y, 0.5f, 1e-3f);
+  EXPECT_NEAR(ed.geometry().field(vessel)->value(glm::vec3(window)), float(scalis::kIso), 0.05f) << "on the surface";
   ASSERT_TRUE(act(ed, "fill.run"));
   run_steps(ed, now, 0.1);
   ASSERT_EQ(ed.document().fills.size(), 1u);
