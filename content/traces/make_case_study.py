@@ -2,48 +2,25 @@
 """Writes content/traces/case_study.json: the bundled case study (paper Section 3.4 and
 Figure 5), as far as the landed capabilities go. With the brush, a person paints a
 branching vessel in three overlapping passes, orbits the view an eighth of a turn and
-paints a side branch that blends into it, comes back to the front and paints red and white blood
-cells inside the vessel, each committed by lifting the pen for a moment. Then the vessel is
-filled with clones of those cells (the fill tool), and collagen fibres are sketched in the
-texture tool's frame and grown into the endless field around the vessel.
+paints a side branch that blends into it, comes back to the front and paints red and
+white blood cells inside the vessel, each committed by lifting the pen for a moment. Then
+the vessel is filled with clones of those cells (the fill tool), and collagen and elastin
+fibres are sketched in the texture tool's frame and grown into the endless field around
+the vessel.
 
-Later capabilities extend this script (flow, the cut, the story) rather than starting another. Run: python3 content/traces/make_case_study.py"""
-import json
+Later capabilities extend this script (flow, the cut, the story) rather than starting
+another. Run: python3 content/traces/make_case_study.py"""
 import math
+import os
 
-events = []
-t = 0.2
-pid = 0
+from trace_script import TraceScript, path
 
-
-def act(name, value=None, pause=0.15):
-    global t
-    e = {"t": round(t, 4), "type": "action", "name": name}
-    if value is not None:
-        e["value"] = value
-    events.append(e)
-    t += pause
-
-
-def stroke(points, pressure=0.9, rate=120):
-    """One pen contact through `points` at `rate` samples per second."""
-    global t, pid
-    for i, (x, y) in enumerate(points):
-        phase = "down" if i == 0 else "up" if i == len(points) - 1 else "move"
-        events.append({"t": round(t, 4), "type": "pen", "phase": phase, "x": round(x, 5), "y": round(y, 5),
-                       "p": pressure, "id": pid})
-        t += 1 / rate
-    pid += 1
-    t += 0.12
+script = TraceScript()
+act, stroke = script.act, script.stroke
 
 
 def commit_pause():
-    global t
-    t += 0.8  # longer than the brush's commit delay: the region becomes a shape
-
-
-def path(f, n):
-    return [f(i / (n - 1)) for i in range(n)]
+    script.pause(0.8)  # longer than the brush's commit delay: the region becomes a shape
 
 
 def vessel_axis(s):
@@ -103,7 +80,4 @@ for i in range(3):
 act("texture.synthesize", pause=1.6)  # the dolly zoom takes 1.2 s
 act("tool.ink")
 
-with open(__file__.replace("make_case_study.py", "case_study.json"), "w") as f:
-    json.dump({"version": 1, "view": [1280, 800], "events": events}, f, separators=(",", ":"))
-    f.write("\n")
-print(f"{len(events)} events, {t:.1f} s")
+script.write(os.path.join(os.path.dirname(os.path.abspath(__file__)), "case_study.json"))

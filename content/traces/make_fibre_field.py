@@ -1,35 +1,20 @@
 #!/usr/bin/env python3
 """Writes fibre_field.json next to this file: the fibre-field demo (a golden image and the
-"fibre field frame" bench step). Two
-families of fibres (collagen and elastin) are sketched in the texture tool's frame, grown
-with texture.synthesize, and the camera flies into the field (pinch zooms past the nearest
-distance), so the golden shows the layers in depth, their fading and the wrap."""
-import json
+"fibre field frame" bench step). Two families of fibres (collagen and elastin) are
+sketched in the texture tool's frame, grown with texture.synthesize, and the camera flies
+into the field (pinch zooms past the nearest distance), so the golden shows the layers in
+depth, their fading and the wrap. Run: python3 content/traces/make_fibre_field.py"""
 import math
+import os
 
-events = []
-t = 0.2
-pid = 0
+from trace_script import TraceScript
 
-
-def act(name, value=None, pause=0.15):
-    global t
-    e = {"t": round(t, 4), "type": "action", "name": name}
-    if value is not None:
-        e["value"] = value
-    events.append(e)
-    t += pause
+script = TraceScript()
+act = script.act
 
 
-def stroke(points, pressure=0.6, rate=120):
-    global t, pid
-    for i, (x, y) in enumerate(points):
-        phase = "down" if i == 0 else "up" if i == len(points) - 1 else "move"
-        events.append({"t": round(t, 4), "type": "pen", "phase": phase, "x": round(x, 5), "y": round(y, 5),
-                       "p": pressure, "id": pid})
-        t += 1 / rate
-    pid += 1
-    t += 0.1
+def stroke(points, pressure=0.6):
+    script.stroke(points, pressure, after=0.1)
 
 
 act("tool.texture")
@@ -46,7 +31,4 @@ for _ in range(6):
     act("camera.zoom", 2.5, pause=0.1)
 act("tool.ink")
 
-with open(__file__.replace("make_fibre_field.py", "fibre_field.json"), "w") as f:
-    json.dump({"version": 1, "view": [1280, 800], "events": events}, f, separators=(",", ":"))
-    f.write("\n")
-print(f"{len(events)} events, {t:.1f} s")
+script.write(os.path.join(os.path.dirname(os.path.abspath(__file__)), "fibre_field.json"))

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "input/actions.hpp"
+#include "core/read_file.hpp"
 #include "input/number_text.hpp"
 #include "input/trace_validator.hpp"
 
@@ -412,38 +413,9 @@ std::expected<Trace, TraceError> load_trace(const std::filesystem::path& path) {
   auto fail = [&](std::string reason) {
     return std::unexpected(TraceError{label, -1, "", std::move(reason)});
   };
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail("cannot read " + path.string() + ": it is a directory");
-  // Refuse a huge regular file before reading it; the read loop below still caps what
-  // comes from pipes and /proc files, whose size is not known in advance.
-  if (std::filesystem::is_regular_file(path, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxTraceBytes)
-      return fail("the file is " + std::to_string(size) + " bytes, more than the " +
-                  std::to_string(kMaxTraceBytes >> 20) + " MiB limit");
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail("cannot read " + path.string() + ": " + std::strerror(errno));
-  std::string text;
-  std::array<char, 1 << 16> buf;
-  bool too_big = false;
-  int read_errno = 0;
-  for (;;) {
-    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f);
-    text.append(buf.data(), n);
-    // Stop reading past the cap (st_size lies for pipes and /proc files).
-    if (text.size() > kMaxTraceBytes) { too_big = true; break; }
-    if (n < buf.size()) {
-      if (std::ferror(f)) read_errno = errno;
-      break;
-    }
-  }
-  std::fclose(f);
-  if (read_errno) return fail("cannot read " + path.string() + ": " + std::strerror(read_errno));
-  if (too_big)
-    return fail("the file is larger than the " + std::to_string(kMaxTraceBytes >> 20) + " MiB limit");
-
-  return parse_trace(text, label);
+  auto text = read_file_capped(path, kMaxTraceBytes);
+  if (!text) return fail(std::move(text.error()));
+  return parse_trace(*text, label);
 }
 
 namespace {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/paths.hpp"
+#include "core/read_file.hpp"
 #include "input/number_text.hpp"
 #include "input/trace.hpp"
 
@@ -890,35 +891,9 @@ std::expected<Document, std::string> parse_document(std::string_view text, std::
 std::expected<Document, std::string> load_document(const std::filesystem::path& path) {
   const std::string label = label_of(path.filename().string());
   const auto fail = [&](std::string reason) { return std::unexpected(message(label, "", std::move(reason))); };
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return fail("cannot read " + path.string() + ": it is a directory");
-  // A huge regular file is refused before reading; the loop below still caps pipes and
-  // /proc files, whose size is not known in advance.
-  if (std::filesystem::is_regular_file(path, ec)) {
-    const std::uintmax_t size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxSceneFileBytes)
-      return fail("the file is " + std::to_string(size) + " bytes, more than the " +
-                  std::to_string(kMaxSceneFileBytes >> 20) + " MiB limit");
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return fail("cannot read " + path.string() + ": " + std::strerror(errno));
-  std::string text;
-  std::array<char, 1 << 16> buf;
-  bool too_big = false;
-  int read_errno = 0;
-  for (;;) {
-    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f);
-    text.append(buf.data(), n);
-    if (text.size() > kMaxSceneFileBytes) { too_big = true; break; }
-    if (n < buf.size()) {
-      if (std::ferror(f)) read_errno = errno;
-      break;
-    }
-  }
-  std::fclose(f);
-  if (read_errno) return fail("cannot read " + path.string() + ": " + std::strerror(read_errno));
-  if (too_big) return fail("the file is larger than the " + std::to_string(kMaxSceneFileBytes >> 20) + " MiB limit");
-  return parse_document(text, label);
+  auto text = read_file_capped(path, kMaxSceneFileBytes);
+  if (!text) return fail(std::move(text.error()));
+  return parse_document(*text, label);
 }
 
 std::expected<void, std::string> save_document(const std::filesystem::path& path, const Document& doc) {

@@ -18,26 +18,13 @@
 #include "scene/camera.hpp"
 #include "scene/editor.hpp"
 #include "scene/gltf_import.hpp"
-#include "trace_writer.hpp"
-#include "util/run_process.hpp"
+#include "replay_util.hpp"
 
 namespace bs {
 namespace {
 
 namespace fs = std::filesystem;
 constexpr float kPi = std::numbers::pi_v<float>;
-
-fs::path replay_to_glb(const std::string& name, const TraceWriter& w) {
-  const fs::path dir = fs::path(BIOSKETCH_REPLAY_OUT) / "distribution";
-  fs::create_directories(dir);
-  const fs::path trace = dir / (name + ".json"), glb = dir / (name + ".glb"), png = dir / (name + ".png");
-  std::ofstream(trace) << w.json();
-  const auto r = test::run_process(test::shell_quote(BIOSKETCH_APP) + " --headless --replay " +
-                                   test::shell_quote(trace.string()) + " --screenshot " + test::shell_quote(png.string()) +
-                                   " --export-gltf " + test::shell_quote(glb.string()));
-  EXPECT_EQ(r.exit_status, 0) << r.output;
-  return glb;
-}
 
 struct Segment {
   glm::vec3 a, b;  // scene units (micrometres)
@@ -162,7 +149,7 @@ void check_field_against_exemplar(const std::string& name, const std::vector<std
                                   double max_histogram_distance) {
   TraceWriter w;
   const Exemplar2D ex = sketch_and_synthesize(w, strokes);
-  const auto fibres = read_fibres(replay_to_glb(name, w));
+  const auto fibres = read_fibres(replay_to_glb("distribution", name, w));
   ASSERT_GT(fibres.size(), ex.segments.size() * 4) << "the field is larger than its exemplar";
   FrontView view;
   const float side = 0.5f * view.height;  // the exemplar frame
@@ -274,7 +261,7 @@ TEST(ContainerFill, AYVesselIsFilledInEveryBranchWithCellsInside) {
   w.stroke({{0.2f, 0.46f}, {0.2f, 0.46f}});
   w.action("fill.run");
   w.pause(0.5);
-  auto asset = import_gltf(replay_to_glb("y_fill", w));
+  auto asset = import_gltf(replay_to_glb("distribution", "y_fill", w));
   ASSERT_TRUE(asset) << asset.error().message();
   const TriMesh* vessel = nullptr;
   std::vector<TriMesh> cells;  // exemplar cells and clones, scene units

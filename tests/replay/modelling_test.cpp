@@ -13,8 +13,7 @@
 #include "scene/camera.hpp"
 #include "scene/gltf_import.hpp"
 #include "util/mesh_checks.hpp"
-#include "util/run_process.hpp"
-#include "trace_writer.hpp"
+#include "replay_util.hpp"
 
 namespace bs {
 namespace {
@@ -23,14 +22,7 @@ namespace fs = std::filesystem;
 
 // Replays the trace and returns the exported meshes, in scene units (micrometres).
 std::vector<ImportedMesh> replay_and_export(const std::string& name, const TraceWriter& w) {
-  const fs::path dir = fs::path(BIOSKETCH_REPLAY_OUT) / "modelling";
-  fs::create_directories(dir);
-  const fs::path trace = dir / (name + ".json"), glb = dir / (name + ".glb"), png = dir / (name + ".png");
-  std::ofstream(trace) << w.json();
-  const auto r = test::run_process(test::shell_quote(BIOSKETCH_APP) + " --headless --replay " +
-                                   test::shell_quote(trace.string()) + " --screenshot " + test::shell_quote(png.string()) +
-                                   " --export-gltf " + test::shell_quote(glb.string()));
-  EXPECT_EQ(r.exit_status, 0) << r.output;
+  const fs::path glb = replay_to_glb("modelling", name, w);
   auto asset = import_gltf(glb);
   EXPECT_TRUE(asset) << (asset ? "" : asset.error().message());
   if (!asset) return {};

@@ -1,11 +1,17 @@
 #pragma once
-// Traces written by the end-to-end tests (never in the repo): pen strokes, actions and
-// pauses on a clock, as a person at the table would make them.
+// For the end-to-end tests: traces written in the test (never in the repo) - pen strokes,
+// actions and pauses on a clock, as a person at the table would make them - and the app
+// binary replaying one headless into a screenshot and a glTF export.
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <gtest/gtest.h>
+
+#include "util/run_process.hpp"
 
 namespace bs {
 
@@ -48,6 +54,21 @@ inline std::vector<glm::vec2> line(glm::vec2 a, glm::vec2 b, int n = 60) {
   std::vector<glm::vec2> p;
   for (int i = 0; i < n; ++i) p.push_back(a + (b - a) * (float(i) / float(n - 1)));
   return p;
+}
+
+// Replays `w` with the app into BIOSKETCH_REPLAY_OUT/<folder>/<name>.{json,png,glb}
+// (screenshot and glTF export); returns the .glb path. A failed run fails the test.
+inline std::filesystem::path replay_to_glb(const std::string& folder, const std::string& name, const TraceWriter& w) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(BIOSKETCH_REPLAY_OUT) / folder;
+  fs::create_directories(dir);
+  const fs::path trace = dir / (name + ".json"), glb = dir / (name + ".glb"), png = dir / (name + ".png");
+  std::ofstream(trace) << w.json();
+  const auto r = test::run_process(test::shell_quote(BIOSKETCH_APP) + " --headless --replay " +
+                                   test::shell_quote(trace.string()) + " --screenshot " + test::shell_quote(png.string()) +
+                                   " --export-gltf " + test::shell_quote(glb.string()));
+  EXPECT_EQ(r.exit_status, 0) << r.output;
+  return glb;
 }
 
 }  // namespace bs
