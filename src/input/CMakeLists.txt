@@ -3,6 +3,7 @@
 add_library(bs_input
   pointer_event.cpp
   number_text.cpp
+  json_describe.cpp
   actions.cpp
   trace_validator.cpp
   trace.cpp

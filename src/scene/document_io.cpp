@@ -17,6 +17,7 @@
 
 #include "core/paths.hpp"
 #include "core/read_file.hpp"
+#include "input/json_describe.hpp"
 #include "input/number_text.hpp"
 #include "input/trace.hpp"
 
@@ -208,19 +209,7 @@ std::string join_place(std::string_view base, std::string_view rel) {
   return std::string(base) + "." + std::string(rel);
 }
 
-std::string describe(const json& v) {
-  switch (v.type()) {
-    case json::value_t::string: return "string " + quoted_excerpt(v.get_ref<const std::string&>());
-    case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array of " + std::to_string(v.size());
-    case json::value_t::number_float: return "number " + format_double(v.get<double>());
-    case json::value_t::number_integer: return "number " + std::to_string(v.get<std::int64_t>());
-    case json::value_t::number_unsigned: return "number " + std::to_string(v.get<std::uint64_t>());
-    default: return v.type_name();
-  }
-}
+std::string describe(const json& v) { return describe_json(v); }
 
 const json& member(const json& obj, const char* name) {
   const auto it = obj.find(name);

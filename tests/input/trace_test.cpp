@@ -192,7 +192,7 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
        "front|top|side"},
       {"bad_view.json", "bad_view.json: field \"view\": 0 is outside [1,16384]"},
       {"bad_negative_time.json", "bad_negative_time.json: event 0: field \"t\": -0.5 is negative"},
-      {"bad_not_json_object.json", "bad_not_json_object.json: expected a JSON object, got an array"},
+      {"bad_not_json_object.json", "bad_not_json_object.json: expected a JSON object, got an array of 3"},
   };
   std::set<std::string> on_disk;
   for (const auto& entry : fs::directory_iterator(kTraces)) {
@@ -230,7 +230,7 @@ TEST(Trace, RefusesTopLevelProblems) {
             "t.json: field \"version\": expected an integer, got number 1");
   EXPECT_EQ(refusal(R"({"version":1,"events":[]})"), "t.json: field \"view\": missing");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280],"events":[]})"),
-            "t.json: field \"view\": expected [width,height] in pixels, got an array");
+            "t.json: field \"view\": expected [width,height] in pixels, got an array of 1");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800.5],"events":[]})"),
             "t.json: field \"view\": expected an integer, got number 800.5");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,-800],"events":[]})"),
@@ -254,7 +254,7 @@ TEST(Trace, RefusesTopLevelProblems) {
 TEST(Trace, RefusesBadEvents) {
   const std::string down = R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5},)";
   EXPECT_EQ(refusal(with_events("3")), "t.json: event 0: expected an object, got number 3");
-  EXPECT_EQ(refusal(with_events("[]")), "t.json: event 0: expected an object, got an array");
+  EXPECT_EQ(refusal(with_events("[]")), "t.json: event 0: expected an object, got an array of 0");
   EXPECT_EQ(refusal(with_events(R"({"type":"pen"})")), "t.json: event 0: field \"t\": missing");
   EXPECT_EQ(refusal(with_events(R"({"t":"0","type":"pen"})")),
             "t.json: event 0: field \"t\": expected a number, got string \"0\"");
@@ -278,7 +278,7 @@ TEST(Trace, RefusesBadEvents) {
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":4294967296})")),
             "t.json: event 0: field \"id\": 4294967296 is outside [0,2147483647]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[1]})")),
-            "t.json: event 0: field \"tilt\": expected an array of two numbers [tx,ty], got an array");
+            "t.json: event 0: field \"tilt\": expected an array of two numbers [tx,ty], got an array of 1");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[0,95]})")),
             "t.json: event 0: field \"tilt\": 95 is outside [-90,90]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"tilt":[1,2]})")),
@@ -320,7 +320,7 @@ TEST(Trace, RefusesBadEvents) {
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.zoom","value":0})")),
             "t.json: event 0: field \"value\": camera.zoom: 0 must be > 0");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":[1,2]})")),
-            "t.json: event 0: field \"value\": expected a string, got an array");
+            "t.json: event 0: field \"value\": expected a string, got an array of 2");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":"1,2"})")),
             "t.json: event 0: field \"value\": camera.pan: \"1,2\" is not two numbers \"dx dy\"");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"kiosk.scenario","value":""})")),
