@@ -178,7 +178,10 @@ void FibrePass::upload(GpuField& g, const std::vector<synth::Stroke3D>& strokes)
       if (raw.empty() || p != raw.back()) raw.push_back(p);
     }
     if (ok) simplify(raw, kSimplifyWidths * s.width, pts);
-    if (!ok || pts.size() < 2) {
+    // A dot (a tap in the exemplar: one distinct point) is a ribbon of length zero: its two
+    // round caps make a disc of the stroke's width, facing the camera.
+    if (ok && pts.size() == 1) pts.push_back(pts.front());
+    if (!ok || pts.empty()) {
       ++m_stats.skipped_strokes;
       continue;
     }

@@ -45,10 +45,10 @@
 // - Depth: tested against the depth buffer (opaque shapes hide fibres), never written;
 //   straight-alpha blending as the rest of the renderer.
 //
-// Bad input never crashes: a null or empty strokes list draws nothing; a stroke with a
-// non-finite point, colour or width, a width <= 0, or fewer than 2 distinct points is
-// skipped at upload (FibrePassStats::skipped_strokes; a 1-point "dot" is skipped: it has no
-// direction to face the camera with); a field with a non-finite or singular
+// A stroke of one distinct point (a dot tapped into the exemplar) is drawn as a disc of its
+// width. Bad input never crashes: a null or empty strokes list draws nothing; a stroke with
+// no point, a non-finite point, colour or width, or a width <= 0 is skipped at upload
+// (FibrePassStats::skipped_strokes); a field with a non-finite or singular
 // field_to_world, depth <= 0 or non-finite (wrap only), or layers < 1 (wrap only) is not
 // drawn (FibrePassStats::skipped_fields); more than 64 layers draw 64.
 // GL objects are created and freed on the render thread with the context current.

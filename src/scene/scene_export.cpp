@@ -1,5 +1,6 @@
 #include "scene/scene_export.hpp"
 
+#include <algorithm>
 #include <array>
 #include <map>
 
@@ -13,22 +14,33 @@ namespace bs {
 
 namespace {
 
+// A stroke whose points are all one point (a dot tapped into the exemplar).
+bool is_dot(const synth::Stroke3D& s) {
+  return !s.points.empty() &&
+         std::all_of(s.points.begin(), s.points.end(), [&](const glm::vec3& p) { return p == s.points.front(); });
+}
+
 void add_fibres(ExportScene& scene, const FibreGeometry& g) {
-  // One line set per distinct colour (a glTF primitive has one material).
-  std::map<std::array<float, 4>, std::size_t> by_color;
+  // One line set (and one point set, for dots) per distinct colour: a glTF primitive has
+  // one material.
+  std::map<std::array<float, 4>, std::size_t> lines_of, points_of;
+  const std::string prefix = "fibres " + std::to_string(g.id) + " ";
+  auto world = [&](const glm::vec3& p) { return glm::vec3(g.field_to_world * glm::vec4(p, 1.0f)); };
   for (const synth::Stroke3D& s : g.strokes) {
-    if (s.points.size() < 2) continue;
+    if (s.points.empty()) continue;
     const std::array<float, 4> key{s.color.r, s.color.g, s.color.b, s.color.a};
-    auto [it, inserted] = by_color.try_emplace(key, scene.lines.size());
-    if (inserted) {
-      ExportLines lines;
-      lines.name = "fibres " + std::to_string(g.id) + " " + std::to_string(by_color.size() - 1);
-      lines.color = glm::clamp(s.color, glm::vec4(0.0f), glm::vec4(1.0f));
-      scene.lines.push_back(std::move(lines));
+    const glm::vec4 color = glm::clamp(s.color, glm::vec4(0.0f), glm::vec4(1.0f));
+    if (is_dot(s)) {
+      auto [it, inserted] = points_of.try_emplace(key, scene.points.size());
+      if (inserted) scene.points.push_back({prefix + "dots " + std::to_string(points_of.size() - 1), {}, color});
+      scene.points[it->second].positions.push_back(world(s.points.front()));
+      continue;
     }
+    auto [it, inserted] = lines_of.try_emplace(key, scene.lines.size());
+    if (inserted) scene.lines.push_back({prefix + std::to_string(lines_of.size() - 1), {}, {}, color});
     ExportLines& lines = scene.lines[it->second];
     const auto first = std::uint32_t(lines.positions.size());
-    for (const glm::vec3& p : s.points) lines.positions.push_back(glm::vec3(g.field_to_world * glm::vec4(p, 1.0f)));
+    for (const glm::vec3& p : s.points) lines.positions.push_back(world(p));
     for (std::uint32_t i = 0; i + 1 < s.points.size(); ++i) {
       lines.indices.push_back(first + i);
       lines.indices.push_back(first + i + 1);
@@ -70,6 +82,8 @@ std::expected<void, std::string> export_scene_glb(const std::filesystem::path& p
       scene.nodes.push_back({scene.meshes[i].name, ExportGeometry::mesh, i});
     for (std::size_t i = 0; i < scene.lines.size(); ++i)
       scene.nodes.push_back({scene.lines[i].name, ExportGeometry::lines, i});
+    for (std::size_t i = 0; i < scene.points.size(); ++i)
+      scene.nodes.push_back({scene.points[i].name, ExportGeometry::points, i});
     for (const FillGeometry& f : geometry.fills) {
       for (std::size_t n = 0; n < f.clones.size(); ++n) {
         const CloneInstance& c = f.clones[n];

@@ -3,6 +3,7 @@
 // (opacity < 1 gives alpha blending), named "<category> <id>"; the clones of container
 // fillings as nodes instancing their source shape's mesh ("clone <fill>.<n> of <id>");
 // each fibre field as line sets, one per stroke colour ("fibres <id> <colour index>"),
+// and its dots (strokes of one point) as point sets ("fibres <id> dots <colour index>"),
 // its strokes as polylines in world space - the base volume [0, h) of a synthesized field
 // (the layer copies drawn in depth are a rendering effect, not geometry), or the exemplar
 // strokes of one still being sketched. Positions in metres (the scene unit is one

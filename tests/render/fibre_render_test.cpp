@@ -360,8 +360,8 @@ TEST_F(FibreRenderTest, BadInputIsSkippedAndTheRestIsDrawn) {
   std::vector<synth::Stroke3D> mixed{line({-2, -3, 5}, {2, -3, 5}, black, 0.5f)};
   mixed.push_back(line({-2, 0, 5}, {2, 0, 5}, black, 0.5f));
   mixed.back().points[3].y = nan;
-  mixed.push_back(synth::Stroke3D{{{0, 1, 5}}, black, 0.5f, -1});             // one point
-  mixed.push_back(synth::Stroke3D{{{0, 1, 5}, {0, 1, 5}}, black, 0.5f, -1});  // no direction
+  mixed.push_back(synth::Stroke3D{{{0, 1, 5}}, black, 0.5f, -1});                // a dot
+  mixed.push_back(synth::Stroke3D{{{1.5f, 1, 5}, {1.5f, 1, 5}}, black, 0.5f, -1});  // a dot, repeated
   mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, {nan, 0, 0, 1}, 0.5f));
   mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, black, 0.0f));
   mixed.push_back(line({-2, 2, 5}, {2, 2, 5}, black, std::numeric_limits<float>::infinity()));
@@ -387,15 +387,17 @@ TEST_F(FibreRenderTest, BadInputIsSkippedAndTheRestIsDrawn) {
   in.fibres = fields;
   const RgbaImage img = render(r, in);
   const FibrePassStats& s = r.stats().fibres;
-  EXPECT_EQ(s.skipped_strokes, 7u);
+  EXPECT_EQ(s.skipped_strokes, 5u);
   EXPECT_EQ(s.duplicates, 1u);
   EXPECT_EQ(s.skipped_fields, 5u);
   EXPECT_EQ(s.fields_drawn, 2u);
-  EXPECT_EQ(s.strokes_drawn, 3u);  // two of field 3, one of field 9
+  EXPECT_EQ(s.strokes_drawn, 5u);  // four of field 3 (two lines, two dots), one of field 9
   EXPECT_EQ(s.resident, 7u);       // 3 to 9 (null / empty strokes hold nothing)
   EXPECT_LT(darkest(img, project_px(cam, frame, {0, -3, 5}), 2), 0.2f);
   EXPECT_LT(darkest(img, project_px(cam, frame, {0, 3, 5}), 2), 0.2f);
   EXPECT_LT(darkest(img, project_px(cam, frame, {0, 0, 5}), 2), 0.2f);  // field 9
+  EXPECT_LT(darkest(img, project_px(cam, frame, {0, 1, 5}), 2), 0.2f);  // the dots
+  EXPECT_LT(darkest(img, project_px(cam, frame, {1.5f, 1, 5}), 2), 0.2f);
   // A camera with NaN: nothing drawn, no crash.
   Camera bad = cam;
   bad.yaw = nan;

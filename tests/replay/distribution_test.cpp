@@ -30,32 +30,46 @@ struct Segment {
   glm::vec3 a, b;  // scene units (micrometres)
 };
 
-// Every LINES primitive of the file (the fibres), in scene units. The file is our own
-// export, read with tinygltf directly (the hardened importer keeps triangles only).
-std::vector<Segment> read_fibres(const fs::path& glb) {
+// The vertices of every primitive of `mode` (LINES: fibres; POINTS: dots) in the file, in
+// scene units, with their indices (LINES) rebased to the returned array. The file is our
+// own export, read with tinygltf directly (the hardened importer keeps triangles only).
+struct Primitives {
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> indices;
+};
+
+Primitives read_primitives(const fs::path& glb, int mode) {
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   std::string err, warn;
   EXPECT_TRUE(loader.LoadBinaryFromFile(&model, &err, &warn, glb.string())) << err;
-  std::vector<Segment> out;
+  Primitives out;
   for (const auto& mesh : model.meshes)
     for (const auto& prim : mesh.primitives) {
-      if (prim.mode != TINYGLTF_MODE_LINE) continue;
+      if (prim.mode != mode) continue;
       const auto& pa = model.accessors[std::size_t(prim.attributes.at("POSITION"))];
       const auto& pv = model.bufferViews[std::size_t(pa.bufferView)];
       const auto* pos = reinterpret_cast<const float*>(model.buffers[std::size_t(pv.buffer)].data.data() +
                                                        pv.byteOffset + pa.byteOffset);
+      const auto base = std::uint32_t(out.positions.size());
+      for (std::size_t i = 0; i < pa.count; ++i)
+        out.positions.push_back(glm::vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]) * 1e6f);
+      if (prim.indices < 0) continue;
       const auto& ia = model.accessors[std::size_t(prim.indices)];
       const auto& iv = model.bufferViews[std::size_t(ia.bufferView)];
       const unsigned char* ib = model.buffers[std::size_t(iv.buffer)].data.data() + iv.byteOffset + ia.byteOffset;
-      auto index = [&](std::size_t i) -> std::uint32_t {
-        if (ia.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
-          return reinterpret_cast<const std::uint16_t*>(ib)[i];
-        return reinterpret_cast<const std::uint32_t*>(ib)[i];
-      };
-      auto at = [&](std::uint32_t i) { return glm::vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]) * 1e6f; };
-      for (std::size_t i = 0; i + 1 < ia.count; i += 2) out.push_back({at(index(i)), at(index(i + 1))});
+      for (std::size_t i = 0; i < ia.count; ++i)
+        out.indices.push_back(base + (ia.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                                          ? reinterpret_cast<const std::uint16_t*>(ib)[i]
+                                          : reinterpret_cast<const std::uint32_t*>(ib)[i]));
     }
+  return out;
+}
+
+std::vector<Segment> read_fibres(const fs::path& glb) {
+  const Primitives p = read_primitives(glb, TINYGLTF_MODE_LINE);
+  std::vector<Segment> out;
+  for (std::size_t i = 0; i + 1 < p.indices.size(); i += 2) out.push_back({p.positions[p.indices[i]], p.positions[p.indices[i + 1]]});
   return out;
 }
 
@@ -213,6 +227,49 @@ TEST(FibreField, CurvedBundle) {
     arcs.push_back(s);
   }
   check_field_against_exemplar("curved", arcs, 0.12);
+}
+
+TEST(FibreField, SparseDotsKeepTheirDensityAndSpacing) {
+  // Twelve dots tapped into the frame (a jittered grid), no strokes.
+  TraceWriter w;
+  FrontView view;
+  w.action("tool.texture");
+  std::vector<glm::vec2> exemplar;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const glm::vec2 v{kFrameX0 + (kFrameX1 - kFrameX0) * (0.15f + 0.23f * float(i) + 0.03f * float(j % 2)),
+                        0.3f + 0.16f * float(j) + 0.02f * float(i % 2)};
+      w.stroke({v, v}, 0.6f);
+      exemplar.push_back(view.to_world(v));
+    }
+  w.action("texture.synthesize");
+  w.pause(1.5);
+  const fs::path glb = replay_to_glb("distribution", "dots", w);
+  const auto dots = read_primitives(glb, TINYGLTF_MODE_POINTS).positions;
+  const float side = 0.5f * view.height, half_domain = 2.0f * side;
+  const double density = double(dots.size()) / double(4 * half_domain * half_domain);
+  const double ex_density = double(exemplar.size()) / double(side * side);
+  std::printf("dots: %zu, density %.2f x the exemplar's\n", dots.size(), density / ex_density);
+  EXPECT_GT(density, 0.6 * ex_density);
+  EXPECT_LT(density, 1.4 * ex_density);
+  // Spacing: no two dots much closer than the exemplar's closest pair (Poisson-disk).
+  auto closest = [](const std::vector<glm::vec2>& p) {
+    float best = 1e30f;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) best = std::min(best, glm::length(p[i] - p[j]));
+    return best;
+  };
+  std::vector<glm::vec2> xy;
+  for (const glm::vec3& d : dots) xy.push_back(glm::vec2(d));
+  EXPECT_GT(closest(xy), 0.3f * closest(exemplar));
+  // Coverage: every cell of a 4 x 4 grid over the domain holds dots.
+  std::array<int, 16> cells{};
+  for (const glm::vec2 p : xy) {
+    const int i = int(std::floor((p.x + half_domain) / (2 * half_domain) * 4));
+    const int j = int(std::floor((p.y + half_domain) / (2 * half_domain) * 4));
+    if (i >= 0 && i < 4 && j >= 0 && j < 4) ++cells[std::size_t(j * 4 + i)];
+  }
+  for (int c = 0; c < 16; ++c) EXPECT_GT(cells[std::size_t(c)], 0) << "empty cell " << c % 4 << "," << c / 4;
 }
 
 // Generalised winding number of a closed mesh at p (1 inside, 0 outside).
