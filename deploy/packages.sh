@@ -7,6 +7,7 @@ set -euo pipefail
 
 build_pkgs=(build-essential cmake pkg-config
   libsdl2-dev libglm-dev libinput-dev libudev-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libmeshoptimizer-dev
   libegl-dev libgles-dev libgbm-dev libegl-mesa0 libgl1-mesa-dri libsystemd-dev)
 test_pkgs=(libgtest-dev libgmock-dev googletest xvfb xauth)
 

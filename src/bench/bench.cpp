@@ -52,17 +52,18 @@ StepResult run_step(const Step& step, int runs_override) {
   r.median_ms = quantile(r.ms, 0.5);
   r.p25_ms = quantile(r.ms, 0.25);
   r.p75_ms = quantile(r.ms, 0.75);
+  r.p95_ms = quantile(r.ms, 0.95);  // the frame-time goals are stated at p95 (DESIGN §4)
   r.min_ms = *std::min_element(r.ms.begin(), r.ms.end());
   r.max_ms = *std::max_element(r.ms.begin(), r.ms.end());
   return r;
 }
 
 void print_text(std::ostream& out, const std::vector<StepResult>& results) {
-  out << "step                                 median ms    p25..p75 ms        min..max ms     runs\n";
+  out << "step                                 median ms    p25..p75 ms        min..max ms      p95 ms  runs\n";
   for (const auto& r : results) {
     char line[256];
-    std::snprintf(line, sizeof line, "%-36s %9.3f  %8.3f..%-8.3f  %8.3f..%-8.3f %4zu\n", r.name.c_str(),
-                  r.median_ms, r.p25_ms, r.p75_ms, r.min_ms, r.max_ms, r.ms.size());
+    std::snprintf(line, sizeof line, "%-36s %9.3f  %8.3f..%-8.3f  %8.3f..%-8.3f %8.3f %4zu\n", r.name.c_str(),
+                  r.median_ms, r.p25_ms, r.p75_ms, r.min_ms, r.max_ms, r.p95_ms, r.ms.size());
     out << line;
   }
 }
@@ -74,7 +75,7 @@ void print_json(std::ostream& out, const std::vector<StepResult>& results) {
     if (i) out << ',';
     out << '"' << json_escape(r.name) << "\":{\"median_ms\":" << fmt(r.median_ms) << ",\"runs\":" << r.ms.size()
         << ",\"min_ms\":" << fmt(r.min_ms) << ",\"max_ms\":" << fmt(r.max_ms) << ",\"p25_ms\":" << fmt(r.p25_ms)
-        << ",\"p75_ms\":" << fmt(r.p75_ms) << '}';
+        << ",\"p75_ms\":" << fmt(r.p75_ms) << ",\"p95_ms\":" << fmt(r.p95_ms) << '}';
   }
   out << "}}\n";
 }

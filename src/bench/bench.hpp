@@ -21,7 +21,7 @@ struct Step {
 struct StepResult {
   std::string name;
   std::vector<double> ms;  // one per run, in run order
-  double median_ms = 0, min_ms = 0, max_ms = 0, p25_ms = 0, p75_ms = 0;
+  double median_ms = 0, min_ms = 0, max_ms = 0, p25_ms = 0, p75_ms = 0, p95_ms = 0;
 };
 
 class Registry {
@@ -35,7 +35,7 @@ private:
 
 StepResult run_step(const Step& step, int runs_override = 0);
 void print_text(std::ostream& out, const std::vector<StepResult>& results);
-// {"steps":{"NAME":{"median_ms":…,"runs":…,"min_ms":…,"max_ms":…,"p25_ms":…,"p75_ms":…}}}
+// {"steps":{"NAME":{"median_ms":…,"runs":…,"min_ms":…,"max_ms":…,"p25_ms":…,"p75_ms":…,"p95_ms":…}}}
 void print_json(std::ostream& out, const std::vector<StepResult>& results);
 
 // The steps that need no GL: registered by every build, the core-only one included.

@@ -38,4 +38,4 @@ add_library(bs_render
 # bs_scene for Camera, bs_mesh for TriMesh, bs_synth for Stroke3D (all GL-free).
 target_link_libraries(bs_render
   PUBLIC bs_core bs_sketch bs_mesh bs_scene bs_synth bs_ui PkgConfig::GLES
-  PRIVATE PkgConfig::STB)
+  PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer)

@@ -296,6 +296,10 @@ bool Renderer::shapes_changed(const FrameInput& in) {
   }
   // Without shapes or fibres the camera does not matter: orbiting an empty scene keeps the sheet.
   if (keys.empty() && fibre_keys.empty()) view = projection = glm::mat4(0.0f);
+  // A camera change only counts as motion against an earlier 3D frame (the first picture
+  // of a scene is a still one).
+  const bool had_3d = !m_shape_keys.empty() || !m_fibre_keys.empty();
+  m_camera_moved = had_3d && (view != m_view_key || projection != m_projection_key);
   const bool changed = keys != m_shape_keys || fibre_keys != m_fibre_keys || view != m_view_key ||
                        projection != m_projection_key;
   m_shape_keys = std::move(keys);
@@ -303,6 +307,13 @@ bool Renderer::shapes_changed(const FrameInput& in) {
   m_view_key = view;
   m_projection_key = projection;
   return changed;
+}
+
+void Renderer::draw_3d(const FrameInput& in) {
+  if (m_fibre_keys.empty())
+    m_shapes.draw(in.shapes, *in.camera, m_camera_moved);
+  else
+    draw_3d_with_fibres(in);
 }
 
 void Renderer::draw_3d_with_fibres(const FrameInput& in) {
@@ -317,9 +328,9 @@ void Renderer::draw_3d_with_fibres(const FrameInput& in) {
   const auto opaque = std::size_t(std::stable_partition(m_split_scratch.begin(), m_split_scratch.end(), is_opaque) -
                        m_split_scratch.begin());
   const std::span<const ShapeDraw> all(m_split_scratch);
-  if (opaque > 0) m_shapes.draw(all.first(opaque), *in.camera);
+  if (opaque > 0) m_shapes.draw(all.first(opaque), *in.camera, m_camera_moved);
   m_fibres.draw(in.fibres, *in.camera, in.size);
-  if (opaque < all.size()) m_shapes.draw(all.subspan(opaque), *in.camera);
+  if (opaque < all.size()) m_shapes.draw(all.subspan(opaque), *in.camera, m_camera_moved);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
@@ -373,6 +384,8 @@ void Renderer::draw(const FrameInput& in) {
   m_shapes.sync(in.shapes);
   m_fibres.sync(in.fibres);
   if (shapes_changed(in)) m_sheet_valid = false;
+  // The camera has stopped: the picture drawn from the motion meshes is redrawn in full.
+  else if (m_sheet_in_motion) m_sheet_valid = false;
   glViewport(0, 0, in.size.x, in.size.y);
 
   if (auto dirty = m_batch.sync(in.ink, view)) {
@@ -387,15 +400,16 @@ void Renderer::draw(const FrameInput& in) {
     m_sheet_indices = 0;
     m_sheet_valid = true;
     m_stats.sheet_rebaked = true;
+    m_sheet_in_motion = false;
     if (!m_shape_keys.empty() || !m_fibre_keys.empty()) {
       ensure_sheet_depth();
       glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
       glDepthMask(GL_TRUE);
       glClear(GL_DEPTH_BUFFER_BIT);
-      if (m_fibre_keys.empty())
-        m_shapes.draw(in.shapes, *in.camera);
-      else
-        draw_3d_with_fibres(in);
+      draw_3d(in);
+      // Only a picture drawn from motion meshes needs redrawing once the camera stops.
+      m_sheet_in_motion = m_shapes.stats().motion_meshes > 0;
+      m_stats.shapes_in_motion = m_sheet_in_motion;
       m_stats.shapes_rendered = true;
     }
   }

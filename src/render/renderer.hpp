@@ -15,10 +15,14 @@
 // (render/fibre_pass.hpp), finished ink (annotation, always over the shapes), live ink, the
 // region being painted (render/region_preview.hpp), UI. The sheet holds the first three:
 // paper + 3D + finished ink. It is re-baked when the 3D picture changes (camera, shape
-// list, revisions, colours, highlight, model matrices; fibre list, revisions,
-// field_to_world, depth, layers, wrap); appended ink still goes straight onto it. So a still 3D scene costs a sheet
-// copy per frame, like an ink-only one, while the pen paints or writes over it; a moving
-// one pays the shapes and the finished ink (no full-screen pass is added). With neither
+// list, revisions, colours, highlight, model matrices, instances, windows; fibre list,
+// revisions, field_to_world, depth, layers, wrap); appended ink still goes straight onto
+// it. So a still 3D scene costs a sheet copy per frame, like an ink-only one, while the
+// pen paints or writes over it; a moving one pays the shapes and the finished ink (no
+// full-screen pass is added). While the camera moves (its matrices differ from the last
+// 3D frame's), big meshes are drawn from their motion level of detail (ShapeLook); the
+// first frame the camera holds still re-bakes from the full meshes, so a still picture -
+// a screenshot, a golden image, a person looking - is always the full one. With neither
 // shapes nor fibres the frame is exactly the ink-only path (no depth buffer, no 3D state).
 //
 // 3D order: opaque shapes (depth written), then the fibres (depth tested, not written),
@@ -82,6 +86,7 @@ struct RenderStats {
   bool sheet_rebaked = false;           // paper (+ shapes) + all finished ink re-drawn into the sheet
   std::size_t triangles_baked = 0;      // finished-ink triangles drawn into the sheet this frame
   bool shapes_rendered = false;         // the 3D pass ran this frame (else the sheet had them)
+  bool shapes_in_motion = false;           // ... from the motion meshes (the camera was moving; ShapeLook)
   ShapePassStats shapes;                // uploads, frees, triangles drawn, ...
   FibrePassStats fibres;                // uploads, frees, strokes and copies drawn, ...
   RegionPreviewStats region;
@@ -122,6 +127,8 @@ private:
   // The 3D pass with fibres: opaque shapes, fibres, transparent shapes.
   void draw_3d_with_fibres(const FrameInput& in);
   void ensure_sheet_depth();
+  // Shapes (their motion meshes while the camera moves) and fibres, into the bound target.
+  void draw_3d(const FrameInput& in);
 
   bool m_ready = false;
   GlProgram m_paper, m_blit, m_ink, m_rect;
@@ -166,6 +173,8 @@ private:
   std::vector<FibreKey> m_fibre_keys;
   std::vector<ShapeDraw> m_split_scratch;  // draw_3d_with_fibres' opaque / transparent lists
   glm::mat4 m_view_key{0.0f}, m_projection_key{0.0f};
+  bool m_camera_moved = false;  // this frame's camera differs from the last 3D frame's
+  bool m_sheet_in_motion = false;  // the sheet's 3D layer was drawn from the motion meshes
   ShapePass m_shapes;
   FibrePass m_fibres;
   RegionPreview m_region;

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <meshoptimizer.h>
 
 #include "scene/camera.hpp"
 #include "sketch/stroke_ribbon.hpp"
@@ -137,7 +138,25 @@ void ShapePass::upload(GpuMesh& g, const TriMesh& mesh) {
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
   }
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(m_scratch.size() * sizeof(float)), m_scratch.data(), GL_STATIC_DRAW);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(ni * sizeof(std::uint32_t)), mesh.indices.data(), GL_STATIC_DRAW);
+  // The motion level of detail: the same vertices, a simplified index list after the full
+  // one in the same buffer (see ShapeLook::motion_lod_*).
+  std::vector<std::uint32_t> indices(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(ni));
+  g.lod_first = ni;
+  g.lod_count = 0;
+  if (ni / 3 >= look.motion_lod_min_triangles) {
+    std::vector<std::uint32_t> lod(ni);
+    const float error = look.motion_lod_error /
+                        std::max(meshopt_simplifyScale(&mesh.positions[0].x, nv, sizeof(glm::vec3)), 1e-20f);
+    const std::size_t target = std::size_t(double(ni) * look.motion_lod_fraction) / 3 * 3;
+    lod.resize(meshopt_simplify(lod.data(), indices.data(), ni, &mesh.positions[0].x, nv, sizeof(glm::vec3), target,
+                                error));
+    if (!lod.empty() && lod.size() < ni) {
+      g.lod_count = lod.size();
+      indices.insert(indices.end(), lod.begin(), lod.end());
+    }
+  }
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
   glBindVertexArray(0);
   g.index_count = ni;
   g.valid = true;
@@ -174,7 +193,7 @@ void ShapePass::sync(std::span<const ShapeDraw> shapes) {
   m_stats.resident = m_meshes.size();
 }
 
-void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
+void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving) {
   if (!m_ready) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
   const glm::vec3 eye = camera.eye();
@@ -273,11 +292,14 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera) {
     }
     glCullFace(l.pass == 0 ? GL_FRONT : GL_BACK);
     glBindVertexArray(g.vao);
-    glDrawElements(GL_TRIANGLES, GLsizei(g.index_count), GL_UNSIGNED_INT, nullptr);
+    const bool lod = moving && g.lod_count > 0;
+    glDrawElements(GL_TRIANGLES, GLsizei(lod ? g.lod_count : g.index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(lod ? g.lod_first * sizeof(std::uint32_t) : 0));
     ++m_stats.layers;
     if (l.pass == 1) {
       ++m_stats.shapes_drawn;
-      m_stats.triangles += g.index_count / 3;
+      m_stats.triangles += (lod ? g.lod_count : g.index_count) / 3;
+      m_stats.motion_meshes += lod;
     }
   };
   glDepthMask(GL_TRUE);

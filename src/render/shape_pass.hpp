@@ -72,6 +72,7 @@ struct ShapePassStats {
   std::size_t rejected = 0;       // shapes refused (bad indices)
   std::size_t duplicates = 0;     // repeated ids skipped
   std::size_t culled = 0;         // outside the view frustum
+  std::size_t motion_meshes = 0;  // placements drawn from their motion level of detail
 };
 
 // Per-shape material constants, documented at their use in shaders/shape.frag.
@@ -82,6 +83,16 @@ struct ShapeLook {
   float noise_frequency = 0.55f;       // mottling lattice cells per object unit (um)
   std::uint32_t noise_seed = 1;
   glm::vec3 ink{0.07f, 0.065f, 0.06f};  // display-encoded contour colour
+  // Motion level of detail: while the camera moves (draw(..., moving = true)) a mesh of at
+  // least motion_lod_min_triangles is drawn from a simplified index list over its own
+  // vertices (meshoptimizer's quadric edge collapse, made once at upload): about
+  // motion_lod_fraction of its triangles, never moving the surface by more than
+  // motion_lod_error object units (um; a cell is ~7.5 across). On llvmpipe a 100k-triangle
+  // vessel is geometry-bound (two culled passes over every vertex), so this is what keeps
+  // orbiting smooth; the first still frame is drawn from the full mesh.
+  std::size_t motion_lod_min_triangles = 20000;
+  float motion_lod_fraction = 0.1f;
+  float motion_lod_error = 0.15f;
 };
 
 class ShapePass {
@@ -98,7 +109,7 @@ public:
   // Draws the synced shapes into the bound framebuffer (viewport already set), which must
   // have a depth buffer cleared by the caller. Shapes whose bounding sphere is outside the
   // view frustum are skipped (ShapePassStats::culled).
-  void draw(std::span<const ShapeDraw> shapes, const Camera& camera);
+  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving = false);
 
   const ShapePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -109,6 +120,7 @@ private:
     GLuint vao = 0, vbo = 0, ibo = 0;
     std::uint64_t revision = 0;
     std::size_t index_count = 0;
+    std::size_t lod_first = 0, lod_count = 0;  // the motion LOD's indices in the same buffer (0: none)
     glm::vec3 center{0.0f};  // bounding sphere, object units
     float radius = 0.0f;
     bool valid = false;  // false: refused (bad indices), nothing to draw

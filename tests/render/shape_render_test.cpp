@@ -2,10 +2,8 @@
 // (render/region_preview.hpp), through the Renderer, under ES 3.0 on llvmpipe.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <limits>
 #include <map>
 #include <vector>
@@ -549,7 +547,9 @@ TEST_F(ShapeRenderTest, RegionPreviewTintsPaintAndNotErase) {
 
 // The kiosk's 3D budget case: a vessel (~100k triangles) holding 20 cells, all partly
 // transparent, plus ink and UI, at 1280x800. Prints frame times (never asserted).
-TEST_F(ShapeRenderTest, VesselWithTwentyCellsFrameTime) {
+// Orbiting a big transparent vessel with cells: while the camera moves the vessel is drawn
+// from its motion level of detail, the first still frame from the full mesh.
+TEST_F(ShapeRenderTest, ABigMeshIsDrawnFromItsMotionMeshWhileTheCameraMoves) {
   const glm::ivec2 size{1280, 800};
   const TriMesh vessel = bent_tube(500, 100, 120.0f, 14.0f);
   ASSERT_GE(vessel.triangle_count(), 100000u);
@@ -588,56 +588,42 @@ TEST_F(ShapeRenderTest, VesselWithTwentyCellsFrameTime) {
   EXPECT_EQ(r.stats().shapes.shapes_drawn, 21u);
   const RgbaImage img{size.x, size.y, target.read_rgba()};
   ASSERT_TRUE(write_png(artifact("bs_shape_vessel.png"), img.width, img.height, img.pixels).has_value());
-  using clock = std::chrono::steady_clock;
-  auto cpu_ms = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
-  };
-  double cpu_total = 0.0;
-  auto time_frames = [&](bool orbit) {
-    std::vector<double> ms;
-    const double c0 = cpu_ms();
-    for (int f = 0; f < 20; ++f) {
-      if (orbit) cam.orbit({0.002f, 0.0f});
-      const auto t0 = clock::now();
-      r.draw(in);
-      glFinish();
-      ms.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
-      EXPECT_EQ(r.stats().shapes_rendered, orbit);
-      EXPECT_EQ(r.stats().shapes.uploads, 0u);
-    }
-    cpu_total = (cpu_ms() - c0) / double(ms.size());
-    std::sort(ms.begin(), ms.end());
-    return std::pair(ms[ms.size() / 2], ms.back());
-  };
-  const auto [moving, moving_max] = time_frames(true);
-  const double moving_cpu = cpu_total;
-  const auto [still, still_max] = time_frames(false);
-  std::printf("[ frame ] vessel %zu tris + 20 cells, transparent, + UI at 1280x800: orbiting median %.2f ms "
-              "(max %.2f, CPU %.2f ms/frame over all threads), still median %.2f ms (max %.2f, CPU %.2f)\n",
-              vessel.triangle_count(), moving, moving_max, moving_cpu, still, still_max, cpu_total);
-  // The same scene with a vessel of a quarter of the triangles: what a display LOD buys
-  // (llvmpipe pays per triangle, and a 100k-triangle vessel is ~3 px per triangle here).
-  const TriMesh coarse = bent_tube(250, 50, 120.0f, 14.0f);
-  shapes[0].id = 2;
-  shapes[0].mesh = &coarse;
-  r.draw(in);
+  const std::size_t full = r.stats().shapes.triangles;
+  EXPECT_FALSE(r.stats().shapes_in_motion);
+
+  // Orbiting: every frame redraws the 3D pass, the vessel from its motion mesh (the cells
+  // are under the LOD threshold), nothing is uploaded again.
+  for (int f = 0; f < 5; ++f) {
+    cam.orbit({0.002f, 0.0f});
+    r.draw(in);
+    EXPECT_TRUE(r.stats().shapes_rendered);
+    EXPECT_TRUE(r.stats().shapes_in_motion);
+    EXPECT_EQ(r.stats().shapes.uploads, 0u);
+    EXPECT_LT(r.stats().shapes.triangles, full * 3 / 10);
+    EXPECT_GT(r.stats().shapes.triangles, 20u * 1280u) << "cells are drawn in full";
+  }
   glFinish();
-  const auto [coarse_moving, coarse_max] = time_frames(true);
-  std::printf("[ frame ] ... with a %zu-triangle vessel instead: orbiting median %.2f ms (max %.2f, CPU %.2f)\n",
-              coarse.triangle_count(), coarse_moving, coarse_max, cpu_total);
-  // While painting a region over the still scene.
-  std::vector<BrushStamp> stamps = line_of_stamps({0.4f, 0.5f}, {1.2f, 0.55f}, 0.06f);
-  in.region_preview = stamps;
-  in.region_aspect = 1.6f;
+  const RgbaImage moving{size.x, size.y, target.read_rgba()};
+  // The camera holds still: one re-bake from the full meshes, then the sheet holds it.
   r.draw(in);
+  EXPECT_TRUE(r.stats().shapes_rendered);
+  EXPECT_FALSE(r.stats().shapes_in_motion);
+  EXPECT_EQ(r.stats().shapes.triangles, full);
   glFinish();
-  const auto t0 = clock::now();
+  const RgbaImage still{size.x, size.y, target.read_rgba()};
   r.draw(in);
-  glFinish();
-  std::printf("[ frame ] ... still, with a region of %zu stamps being painted: %.2f ms\n", stamps.size(),
-              std::chrono::duration<double, std::milli>(clock::now() - t0).count());
+  EXPECT_FALSE(r.stats().shapes_rendered);
+  // The motion picture is the same picture: a few pixels along contours and facets differ.
+  test::ImageCompareSettings close;
+  close.channel_threshold = 24;
+  close.max_differing_fraction = 0.02;
+  close.max_mean_abs_error = 1.5;
+  close.diff_path = artifact("bs_shape_motion_diff.png");
+  const auto cmp = test::compare_images(moving, still, close);
+  EXPECT_TRUE(cmp.passed) << cmp.message;
+  EXPECT_GT(cmp.differing_pixels, 0u) << "the motion mesh was not used";
+  std::printf("[ motion ] %zu of %zu pixels differ by more than 24, mean error %.3f\n", cmp.differing_pixels,
+              std::size_t(size.x) * std::size_t(size.y), cmp.mean_abs_error);
 }
 
 TEST_F(ShapeRenderTest, ShapesFrameIsDeterministic) {
