@@ -116,6 +116,7 @@ void Ui::relayout() {
       v.action = buttons[i].action;
       v.value = buttons[i].value;
       v.icon = buttons[i].icon;
+      v.swatch = buttons[i].swatch;
       v.min = {m_toolbox_min.x + tb.padding_mm * k + float(i % std::size_t(columns)) * step,
                y + float(i / std::size_t(columns)) * step};
       v.max = v.min + glm::vec2(tb.button_mm * k);
@@ -279,6 +280,11 @@ void Ui::rebuild_draw_list() {
     }
     m_draw.rects.push_back({b.min, b.max, corner, fill, th.color("button_border"), border});
     const glm::vec2 inset = 0.2f * (b.max - b.min);
+    if (b.swatch) {
+      // One point draws a round dot: the colour itself, greyed like an icon when disabled.
+      const glm::vec4 c = b.enabled ? *b.swatch : th.color("icon_disabled");
+      m_draw.lines.push_back({{0.5f * (b.min + b.max)}, 0.5f * (b.max.x - b.min.x), c, false});
+    }
     add_icon(b.icon, b.min + inset, b.max - inset, icon, th.line("icon") * k);
   };
   for (std::size_t i = 0; i < m_buttons.size(); ++i) draw_button(m_buttons[i], pressed(Target::button, int(i)));

@@ -50,6 +50,7 @@ struct ButtonView {
   std::string action;
   std::string value;
   std::string icon;
+  std::optional<glm::vec4> swatch;  // a colour disc drawn in the button
   glm::vec2 min{0.0f}, max{0.0f};  // hit rect, px
   bool enabled = true;
   bool active = false;

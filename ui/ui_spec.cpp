@@ -148,6 +148,10 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
         btn.action = read_string(buttons[b], bp, "action", true);
         btn.value = read_string(buttons[b], bp, "value", false);
         btn.icon = read_string(buttons[b], bp, "icon", true);
+        if (const std::string sw = read_string(buttons[b], bp, "swatch", false); !sw.empty()) {
+          btn.swatch = parse_color(sw);
+          if (!btn.swatch) throw SpecError{bp + ".swatch", "expected a colour \"#rrggbb[aa]\", got \"" + sw + "\""};
+        }
         const ActionInfo* info = find_action(btn.action);
         if (!info) throw SpecError{bp + ".action", "unknown action \"" + btn.action + "\""};
         if (auto ok = validate_action_value(*info, btn.value); !ok)

@@ -11,6 +11,8 @@
 //                  "corner_mm", "columns",
 //                  "groups": [ { "name": "...", "buttons": [
 //                      { "action": "tool.ink", "value": "", "icon": "ink" }, ... ] } ] },
+//                  a button may add "swatch": "#rrggbb": a disc of that colour drawn in it
+//                  (the texture tool's colours),
 //     "timeline": { "height_mm", "margin_mm", "padding_mm", "button_mm", "corner_mm",
 //                   "tick_min_spacing_mm", "tick_mm", "marker_mm",
 //                   "default_duration_s" } }
@@ -26,6 +28,7 @@
 //     "icons": { name: [ {"line": [[x,y],...], "closed": false} | {"circle": [cx,cy,r]} ] } }
 #include <expected>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +42,7 @@ struct ButtonSpec {
   std::string action;
   std::string value;
   std::string icon;
+  std::optional<glm::vec4> swatch;  // display-encoded colour shown in the button
 };
 
 struct GroupSpec {

@@ -1,7 +1,4 @@
 #pragma once
-// INTERFACE FIXED BY THE LEAD; the render helper implements fibre_pass.cpp and may extend
-// (not rename) what is here.
-//
 // The fibre pass (paper 6.2): fields of lifted vector strokes (synth::Stroke3D) drawn as
 // view-facing ribbons with an inner colour and a grey-to-black outline blended across
 // the ribbon (a cylindrical look); per stroke, by the distance of its centre to the eye:

@@ -8,8 +8,6 @@
 
 #include "core/job_pool.hpp"
 #include "core/log.hpp"
-#include "implicit/scalis_kernel.hpp"
-#include "mesh/ray_cast.hpp"
 #include "scene/document_io.hpp"
 #include "scene/fill_service.hpp"
 #include "scene/geometry_service.hpp"
@@ -545,7 +543,6 @@ bool Editor::apply(const ActionEvent& a) {
 }
 
 void Editor::step(double now, double dt) {
-  m_now = now;
   m_brush.step(now);
   while (auto c = m_brush.take_committed()) commit_region(*c);
   // Meshes finished on the worker since the last step.

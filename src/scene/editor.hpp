@@ -12,6 +12,11 @@
 // Shapes: the brush tool paints a region; when it commits, the region is placed in 3D
 // (scene/shape_placement.hpp) and either extends the shape under it or makes a new one.
 // Their fields and meshes are derived by the GeometryService, meshing off this thread.
+//
+// Distributions (editor_distributions.cpp): the texture tool sketches a fibre exemplar in
+// a frame facing the view and texture.synthesize grows it (FibreService, synchronous);
+// the fill tool picks a container, paints sub-shapes into it, and fill.run fills it
+// (FillService, on its own worker; clones stream in, or land on the step when synchronous).
 #include <expected>
 #include <map>
 #include <memory>
@@ -173,7 +178,6 @@ private:
     float half_height = 0.0f;       // distance * tan(fov / 2), kept constant
   };
   std::optional<Dolly> m_dolly;
-  double m_now = 0.0;
 
   std::unique_ptr<JobPool> m_fill_pool;
   std::unique_ptr<FillService> m_fills;

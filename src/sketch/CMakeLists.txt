@@ -7,5 +7,5 @@ add_library(bs_sketch
   skeleton_graph.cpp
 )
 target_link_libraries(bs_sketch PUBLIC bs_core)
-# Ink strokes: path processing and ribbon tessellation (owner: render helper).
+# Ink strokes: path processing and ribbon tessellation.
 target_sources(bs_sketch PRIVATE stroke_path.cpp stroke_ribbon.cpp)

@@ -25,7 +25,7 @@ target_link_libraries(test_scene PRIVATE bs_scene bs_test_util GTest::gtest_main
 gtest_discover_tests(test_scene DISCOVERY_TIMEOUT 60)
 
 # Shapes: categories, brush tool, placement, region -> field -> mesh end to end, geometry
-# service (owner: geom helper).
+# service.
 add_executable(test_shapes
   shape_category_test.cpp
   brush_tool_test.cpp
@@ -37,7 +37,7 @@ add_executable(test_shapes
 target_link_libraries(test_shapes PRIVATE bs_scene bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_shapes DISCOVERY_TIMEOUT 60)
 
-# Container fillings: a painted vessel filled with clones of painted cells (owner: fill helper).
+# Container fillings: a painted vessel filled with clones of painted cells.
 add_executable(test_fill fill_service_test.cpp)
 target_link_libraries(test_fill PRIVATE bs_scene bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_fill DISCOVERY_TIMEOUT 60)

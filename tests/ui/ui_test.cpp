@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 namespace bs::ui {
@@ -226,6 +227,30 @@ TEST(Ui, DrawListChangesOnlyWithTheState) {
   EXPECT_EQ(markers, 3);
 }
 
+// The texture tool's colours: each swatch button shows its colour as a disc and taps its
+// texture.color action.
+TEST(Ui, SwatchButtonsShowTheirColour) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  int swatches = 0;
+  for (const ButtonView& b : ui.buttons()) {
+    if (!b.swatch) continue;
+    ++swatches;
+    EXPECT_EQ(b.action, "texture.color");
+    const glm::vec2 c = 0.5f * (b.min + b.max);
+    bool drawn = false;
+    for (const DrawPolyline& l : ui.draw_list().lines)
+      drawn = drawn || (l.points.size() == 1 && glm::length(l.points[0] - c) < 0.5f && l.color == *b.swatch &&
+                        l.width > 0.3f * (b.max.x - b.min.x));
+    EXPECT_TRUE(drawn) << b.value;
+    const auto a = tap(ui, c, view);
+    ASSERT_TRUE(a.has_value());
+    EXPECT_EQ(a->value, b.value);
+  }
+  EXPECT_GE(swatches, 3);
+}
+
 TEST(Ui, EveryBuiltInButtonHasAnIcon) {
   const IconSet& icons = builtin_icons();
   for (const GroupSpec& g : builtin_layout().toolbox.groups)
@@ -285,6 +310,13 @@ TEST_F(UiFiles, BadLayoutFilesAreRefusedWithTheFileAndReasonAndTheOldLayoutStays
   ASSERT_FALSE(r3.has_value());
   EXPECT_NE(r3.error().find("tool.teleport"), std::string::npos) << r3.error();
   EXPECT_NE(r3.error().find("buttons[0].action"), std::string::npos) << r3.error();
+
+  const std::string bad_swatch = write("swatch.json", R"({"format":"bio-sketch-layout","version":1,
+    "toolbox":{"groups":[{"buttons":[{"action":"texture.color","value":"ink","icon":"swatch","swatch":"pink"}]}]},
+    "timeline":{}})");
+  auto r5 = ui.load(bad_swatch, theme);
+  ASSERT_FALSE(r5.has_value());
+  EXPECT_NE(r5.error().find("buttons[0].swatch"), std::string::npos) << r5.error();
 
   const std::string bad_theme = write("theme.json", R"({"format":"bio-sketch-theme","version":1,"colors":{"panel":"red"}})");
   auto r4 = ui.load(std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/layout.json", bad_theme);
