@@ -1,6 +1,7 @@
 #include "scene/fill_service.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -17,6 +18,7 @@
 #include "implicit/field.hpp"
 #include "implicit/scalis_kernel.hpp"
 #include "scene/geometry_service.hpp"
+#include "scene/shape_geometry.hpp"
 #include "synth/container_distribution.hpp"
 
 namespace bs {
@@ -206,6 +208,43 @@ int grid_resolution_for(const synth::FieldView& v, const std::vector<synth::Cont
   return int(std::clamp(std::ceil(side / (kGridCellPerRadius * r)), 96.0, double(kMaxGridResolution)));
 }
 
+// Rotation taking the element's frame `from` to the clone's frame `to`, turned by `angle`
+// about `to`'s normal: R = [x' y' n']_to Rz(angle) [x y n]_from^T. Both frames are built
+// by make_frame with the same handedness, so R is proper (no mirror). For from == to this
+// is frame_rotation, which the first plane keeps using (bit-for-bit results).
+glm::mat4 frames_rotation(const Frame& from, const Frame& to, float angle) {
+  const float c = std::cos(angle), s = std::sin(angle);
+  const glm::vec3 rx = c * to.x + s * to.y;
+  const glm::vec3 ry = -s * to.x + c * to.y;
+  glm::mat3 m(0.0f);
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row)
+      m[col][row] = rx[row] * from.x[col] + ry[row] * from.y[col] + to.n[row] * from.n[col];
+  return glm::mat4(m);
+}
+
+// Whether two part planes count as the same skeleton plane: normals within kSamePlaneDeg
+// (either sign) and origins within kSamePlaneOffset x the elements' mean radius along the
+// normal.
+constexpr float kSamePlaneDeg = 10.0f;
+constexpr float kSamePlaneOffset = 0.25f;
+
+bool same_plane(const Frame& a, const Frame& b, float mean_radius) {
+  const float cosang = std::abs(glm::dot(a.n, b.n));
+  if (cosang < std::cos(glm::radians(kSamePlaneDeg))) return false;
+  return std::abs(glm::dot(b.origin - a.origin, a.n)) <= kSamePlaneOffset * mean_radius;
+}
+
+// A later plane's run (see the header, "Several planes").
+struct PlaneRun {
+  std::size_t part = 0;
+  Frame frame;
+  glm::vec3 lo{0.0f}, hi{0.0f};  // the part's support boxes, in `frame`
+  glm::vec3 shift{0.0f};         // exemplar chart: element position = first-frame coords + shift
+  float divide = 0.0f;           // x above this: exemplar chart
+  std::uint64_t seed = 1;
+};
+
 struct JobInput {
   Field field;
   Frame frame;
@@ -213,6 +252,65 @@ struct JobInput {
   std::vector<std::uint32_t> element_ids;
   std::vector<ElementInfo> info;
   std::uint64_t seed = 1;
+  std::vector<PlaneRun> later;  // further skeleton planes, in part order
+};
+
+// The FieldView of a later plane: synthesis chart (x <= divide) = the run's frame, bounds
+// restricted to the part; exemplar chart (x > divide, outside the bounds) = the first
+// frame shifted, where the exemplar elements keep their first-frame coordinates.
+synth::FieldView make_later_view(const Field& field, const Frame& first, const PlaneRun& run) {
+  synth::FieldView v;
+  v.value = [f = &field, first, run](glm::vec3 p) {
+    return p.x > run.divide ? f->value(first.to_world(p - run.shift)) : f->value(run.frame.to_world(p));
+  };
+  v.gradient = [f = &field, first, run](glm::vec3 p) {
+    return p.x > run.divide ? first.dir_to_local(f->gradient(first.to_world(p - run.shift)))
+                            : run.frame.dir_to_local(f->gradient(run.frame.to_world(p)));
+  };
+  v.iso = float(scalis::kIso);
+  v.bounds_min = run.lo;
+  v.bounds_max = run.hi;
+  return v;
+}
+
+// World spheres already placed (exemplar elements, accepted clones), hashed on a cubic
+// grid of cell >= the largest diameter so that a query looks at 27 cells.
+class SphereSet {
+public:
+  explicit SphereSet(float cell) : m_cell(std::max(cell, 1e-6f)) {}
+  void add(glm::vec3 c, float r) { m_cells[key(c)].push_back({c, r}); }
+  bool overlaps(glm::vec3 c, float r, float tolerance) const {
+    const auto k = cell_of(c);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          auto it = m_cells.find(pack(k[0] + dx, k[1] + dy, k[2] + dz));
+          if (it == m_cells.end()) continue;
+          for (const Ball& b : it->second)
+            if ((r + b.r) - glm::length(c - b.c) > tolerance * std::min(r, b.r)) return true;
+        }
+    return false;
+  }
+
+private:
+  struct Ball {
+    glm::vec3 c;
+    float r;
+  };
+  std::array<std::int64_t, 3> cell_of(glm::vec3 c) const {
+    return {std::int64_t(std::floor(c.x / m_cell)), std::int64_t(std::floor(c.y / m_cell)),
+            std::int64_t(std::floor(c.z / m_cell))};
+  }
+  static std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    auto u = [](std::int64_t v) { return std::uint64_t(v) & 0x1FFFFF; };
+    return u(x) | (u(y) << 21) | (u(z) << 42);
+  }
+  std::uint64_t key(glm::vec3 c) const {
+    const auto k = cell_of(c);
+    return pack(k[0], k[1], k[2]);
+  }
+  float m_cell;
+  std::map<std::uint64_t, std::vector<Ball>> m_cells;
 };
 
 }  // namespace
@@ -330,6 +428,57 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       continue;
     }
 
+    // Further skeleton planes (see the header, "Several planes").
+    const Shape& cshape = *cit->second;
+    if (cshape.parts.size() > 1) {
+      const ShapeField* sf = geometry.shape_field(fill.container);
+      if (!sf || sf->parts.size() != cshape.parts.size()) {
+        g.note += "container's part geometry unavailable: only its first plane filled. ";
+      } else {
+        float rmean = 0.0f;
+        glm::vec2 elo(std::numeric_limits<float>::max()), ehi(-std::numeric_limits<float>::max());
+        for (const auto& el : input->elements) {
+          rmean += el.radius;
+          elo = glm::min(elo, glm::vec2(el.position) - glm::vec2(el.radius));
+          ehi = glm::max(ehi, glm::vec2(el.position) + glm::vec2(el.radius));
+        }
+        rmean /= float(input->elements.size());
+        std::vector<Frame> filled{*frame};
+        for (std::size_t k = 1; k < cshape.parts.size(); ++k) {
+          const PartGeometry& pg = sf->parts[k];
+          if (pg.primitive_count == 0 || pg.bounds.empty()) continue;
+          const std::optional<Frame> fk = make_frame(cshape.parts[k].frame);
+          if (!fk) {
+            g.note += "part " + std::to_string(k) + " of the container has a degenerate plane: not filled. ";
+            continue;
+          }
+          if (std::any_of(filled.begin(), filled.end(), [&](const Frame& f) { return same_plane(f, *fk, rmean); }))
+            continue;
+          filled.push_back(*fk);
+          PlaneRun run;
+          run.part = k;
+          run.frame = *fk;
+          run.lo = glm::vec3(std::numeric_limits<float>::max());
+          run.hi = glm::vec3(-std::numeric_limits<float>::max());
+          for (int c = 0; c < 8; ++c) {
+            const AABB& b = pg.bounds;
+            const glm::vec3 corner{(c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y, (c & 4) ? b.max.z : b.min.z};
+            const glm::vec3 l = fk->to_local(corner);
+            run.lo = glm::min(run.lo, l);
+            run.hi = glm::max(run.hi, l);
+          }
+          if (!finite3(run.lo) || !finite3(run.hi)) continue;
+          // The exemplar chart sits beyond the bounds by more than any Newton projection
+          // of an exemplar seed can move (a few grid cells + a spacing).
+          const float margin = std::max(run.hi.x - run.lo.x, run.hi.y - run.lo.y) + (ehi.x - elo.x) +
+                               (ehi.y - elo.y) + 10.0f * rmean;
+          run.divide = run.hi.x + 0.5f * margin;
+          run.shift = {run.hi.x + margin - elo.x, 0.0f, 0.0f};
+          run.seed = fill.seed + 0x9E3779B97F4A7C15ull * std::uint64_t(k);
+          input->later.push_back(run);
+        }
+      }
+    }
     e.job = JobControl::make();
     e.slot->progress.store(0.0f);
     {
@@ -355,13 +504,21 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       counter->started.fetch_add(1);
       const synth::FieldView view = make_view(input->field, input->frame);
       const std::vector<glm::vec3> dirs = sphere_directions();
-      std::size_t poked_out = 0;
+      std::size_t poked_out = 0, overlapping = 0;
+      const float runs = float(1 + input->later.size());
+      // World spheres placed so far, for the later planes' runs (only kept when there are).
+      const bool several = !input->later.empty();
+      float rmax = 0.0f;
+      for (const ElementInfo& el : input->info) rmax = std::max(rmax, el.radius);
+      SphereSet placed(2.0f * rmax);
+      if (several)
+        for (const ElementInfo& el : input->info) placed.add(input->frame.to_world(el.centre), el.radius);
       synth::ContainerSettings st;
       st.seed = input->seed;
       st.plane_z = 0.0f;
       st.grid_resolution = grid_resolution_for(view, input->elements);
       st.job = token;
-      st.job.progress = [s = slot.get()](float f) { s->progress.store(f); };
+      st.job.progress = [s = slot.get(), runs](float f) { s->progress.store(f / runs); };
       st.on_clone = [&](const synth::ContainerClone& c) {
         if (c.from_exemplar) return;  // the person's own sub-shape, drawn as itself
         if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
@@ -376,18 +533,72 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         const glm::mat4 to = glm::translate(glm::mat4(1.0f), input->frame.to_world(c.position));
         const glm::mat4 from = glm::translate(glm::mat4(1.0f), -input->frame.to_world(el.centre));
         ci.model = to * frame_rotation(input->frame, c.orientation - el.orientation) * from;
+        if (several) placed.add(input->frame.to_world(c.position), c.radius);
         std::lock_guard lock(slot->mutex);
         if (slot->generation == gen) slot->pending.push_back(ci);
       };
       auto result = synth::distribute_in_container(view, input->elements, st);
+      if (!result) {
+        slot->progress.store(1.0f);
+        return;  // cancelled: a newer job owns the slot
+      }
+      std::string note = result->note;
+      // Further skeleton planes, in part order (see the header, "Several planes").
+      for (std::size_t r = 0; r < input->later.size(); ++r) {
+        const PlaneRun& run = input->later[r];
+        const synth::FieldView lview = make_later_view(input->field, input->frame, run);
+        std::size_t placed_here = 0;
+        synth::ContainerSettings ls;
+        ls.seed = run.seed;
+        ls.plane_z = 0.0f;
+        ls.grid_resolution = grid_resolution_for(lview, input->elements);
+        ls.job = token;
+        ls.job.progress = [s = slot.get(), runs, r](float f) { s->progress.store((float(r + 1) + f) / runs); };
+        // The exemplar elements in the exemplar chart: their first-frame coordinates.
+        std::vector<synth::ContainerElement> elements = input->elements;
+        for (auto& e : elements) e.position += run.shift;
+        ls.on_clone = [&](const synth::ContainerClone& c) {
+          if (c.from_exemplar) return;
+          if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
+          if (!(c.position.x <= run.divide)) return;  // not in the part's plane (cannot happen: walks stay in bounds)
+          if (!sphere_inside(lview, c.position, c.radius, dirs)) {
+            ++poked_out;
+            return;
+          }
+          const glm::vec3 w = run.frame.to_world(c.position);
+          if (placed.overlaps(w, c.radius, ls.overlap_tolerance)) {
+            ++overlapping;
+            return;
+          }
+          placed.add(w, c.radius);
+          ++placed_here;
+          const ElementInfo& el = input->info[std::size_t(c.shape_id)];
+          CloneInstance ci;
+          ci.source = input->element_ids[std::size_t(c.shape_id)];
+          ci.cluster = c.cluster;
+          const glm::mat4 to = glm::translate(glm::mat4(1.0f), w);
+          const glm::mat4 from = glm::translate(glm::mat4(1.0f), -input->frame.to_world(el.centre));
+          ci.model = to * frames_rotation(input->frame, run.frame, c.orientation - el.orientation) * from;
+          std::lock_guard lock(slot->mutex);
+          if (slot->generation == gen) slot->pending.push_back(ci);
+        };
+        auto lres = synth::distribute_in_container(lview, elements, ls);
+        if (!lres) {
+          slot->progress.store(1.0f);
+          return;
+        }
+        note += "plane of part " + std::to_string(run.part) + ": " + std::to_string(placed_here) + " clone(s). ";
+        if (!lres->note.empty()) note += "plane of part " + std::to_string(run.part) + ": " + lres->note;
+      }
       slot->progress.store(1.0f);
-      if (!result) return;  // cancelled: a newer job owns the slot
       std::lock_guard lock(slot->mutex);
       if (slot->generation != gen) return;
       slot->finished = true;
-      slot->note = result->note;
+      slot->note = note;
       if (poked_out)
         slot->note += std::to_string(poked_out) + " clone(s) whose sphere left the container at a diagonal dropped. ";
+      if (overlapping)
+        slot->note += std::to_string(overlapping) + " clone(s) of a later plane overlapping one already placed dropped. ";
     };
     next.push_back(std::move(g));
     m_pool->submit(std::move(job));

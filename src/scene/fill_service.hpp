@@ -15,6 +15,41 @@
 // scalis::kIso. The job works on its own copy of the Field (a few hundred primitives, a
 // copy costs microseconds), so GeometryService may rebuild or drop it meanwhile.
 //
+// Several planes (paper 4.2: the container is an iso-surface of a field made by one or
+// several flat skeleton graphs, each analysed in its own plane). After the first plane's
+// run (above, unchanged: a single-plane container gives the same clones bit for bit),
+// each further part, in part order, whose plane differs from every plane already filled
+// (normals more than 10 degrees apart either sign, or origin off the plane by more than
+// 0.25 x the elements' mean radius) and that has primitives gets its own run in the same
+// job: FieldView in that part's frame, bounds = that part's primitive support boxes
+// (ShapeField::parts[k].bounds, 8 corners into its frame), so the seed grid - which is
+// what seeds the walks there - covers that branch only, not the whole container again.
+// The exemplar is the SAME elements, analysed as in the first plane: the view has a
+// second chart beyond the bounds (x > a divide, never walked: the walks stay in bounds)
+// where the field is seen in the first frame, shifted, and the elements keep their
+// first-frame coordinates there. So each iso-line cluster gets the same values, spacing,
+// tangent angles and depths (about its own plane) as in the first run, and the synthesis
+// walks the branch plane's iso-lines of the same field. Why not the elements' own 3D
+// positions in the branch frame: their depth would be their distance to the branch plane
+// (metres of "depth" for a cell far along the band) and their in-plane positions the
+// projection onto it (pairs one behind the other collapse, values fall outside the tube),
+// which at 75-90 degrees gives meaningless clusters. Seed of run k: fill.seed +
+// 0x9E3779B97F4A7C15 * k. A clone of a later run is dropped when its sphere is not inside
+// (26 directions, as below) or penetrates a sphere already placed - the exemplar elements
+// and every accepted clone of earlier runs, world space - by more than
+// overlap_tolerance x the smaller radius (within a run, the synthesis checks its own). Its
+// model maps the element's first-frame axes onto the branch frame's, then turns it in
+// that plane (frames_rotation). The note says how many clones each later plane placed and
+// how many overlapping ones were dropped. Progress: the runs share [0, 1] equally.
+//
+// Still simplified: one flat skeleton per PART (a part is one plane; the paper's graphs
+// are the same thing); the exemplar is analysed in the first part's plane only (cells
+// painted next to a later branch are measured against the first plane's field); a later
+// run's bounds are the part's support boxes, so near a junction they overlap the earlier
+// planes' region and fill only the gaps the overlap test leaves; parts whose skeleton lies
+// in the same plane as an earlier one are not run again (the first plane's bounds already
+// cover them); iso-line cluster ids (CloneInstance::cluster) are per run.
+//
 // Elements (the exemplar). Each listed element shape that exists, is not the container,
 // has painted parts and a non-empty field becomes a ContainerElement, taken from its
 // PAINTED STAMPS (paint stamps of all parts, each a sphere of its radius at its world

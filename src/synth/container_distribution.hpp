@@ -46,9 +46,10 @@
 // the calling thread, before the function returns (the UI can show clones at once);
 // job.progress reports the fraction of clusters done.
 //
-// SIMPLIFICATIONS: one skeleton plane (the paper's container can have several flat
-// skeleton graphs, each analysed in its own plane); the value spacing of the level-1
-// extension is in value units, so it is only as uniform as the field is linear across.
+// One call fills one skeleton plane; a container with several flat skeleton graphs (parts
+// painted from different viewpoints) gets one call per plane from scene/fill_service.hpp.
+// SIMPLIFICATION: the value spacing of the level-1 extension is in value units, so it is
+// only as uniform as the field is linear across.
 #include <cstdint>
 #include <functional>
 #include <optional>
