@@ -160,7 +160,10 @@ void Editor::sync_geometry() {
 void Editor::sync_derived() {
   m_fibres.sync(m_doc.fibres);
   // Fills read the shapes' fields, which sync() above has just brought up to date.
-  m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry);
+  m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry, [this](std::uint32_t id) -> const TriMesh* {
+    auto it = m_asset_meshes.find(id);
+    return it == m_asset_meshes.end() ? nullptr : &it->second.mesh;
+  });
   if (m_synchronous_geometry) m_fills->wait_idle();
   m_fills->collect();
 }

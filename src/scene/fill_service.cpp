@@ -17,6 +17,7 @@
 #include "core/log.hpp"
 #include "implicit/field.hpp"
 #include "implicit/scalis_kernel.hpp"
+#include "mesh/tri_mesh.hpp"
 #include "scene/geometry_service.hpp"
 #include "scene/shape_geometry.hpp"
 #include "synth/container_distribution.hpp"
@@ -78,6 +79,15 @@ std::optional<Frame> make_frame(const PlaneFrame& pf) {
   return f;
 }
 
+// The in-plane main axis of second moments (cxx, cyy, cxy), in radians; 0 when the minor
+// moment is above kRoundRatio of the major (a round cell has no direction).
+float principal_direction(double cxx, double cyy, double cxy) {
+  const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
+  return (l1 > 0 && l2 < kRoundRatio * l1) ? float(0.5 * std::atan2(2.0 * cxy, cxx - cyy)) : 0.0f;
+}
+
 struct ElementInfo {
   glm::vec3 centre{0.0f};  // container frame
   float radius = 0.0f;
@@ -126,10 +136,45 @@ std::optional<ElementInfo> describe_element(const Shape& s, const Frame& frame) 
     cyy += wi * (dy * dy + own);
     cxy += wi * dx * dy;
   }
-  const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
-  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
-  const double l1 = 0.5 * tr + disc, l2 = 0.5 * tr - disc;
-  e.orientation = (l1 > 0 && l2 < kRoundRatio * l1) ? float(0.5 * std::atan2(2.0 * cxy, cxx - cyy)) : 0.0f;
+  e.orientation = principal_direction(cxx, cyy, cxy);
+  if (!finite3(e.centre) || !std::isfinite(e.radius) || !(e.radius > 0) || !std::isfinite(e.orientation))
+    return std::nullopt;
+  return e;
+}
+
+// The same from an imported shape's mesh (no stamps: a glTF asset), its vertices in the
+// container frame: centre of their box, the farthest vertex as radius, the principal
+// axis of the vertices projected into the plane.
+std::optional<ElementInfo> describe_mesh_element(const TriMesh& mesh, const Frame& frame) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  std::vector<glm::vec3> local;
+  local.reserve(mesh.positions.size());
+  for (const glm::vec3& p : mesh.positions) {
+    const glm::vec3 c = frame.to_local(p);
+    if (!finite3(c)) continue;
+    local.push_back(c);
+    lo = glm::min(lo, c);
+    hi = glm::max(hi, c);
+  }
+  if (local.empty()) return std::nullopt;
+  ElementInfo e;
+  e.centre = 0.5f * (lo + hi);
+  double mx = 0, my = 0;
+  for (const glm::vec3& c : local) {
+    e.radius = std::max(e.radius, glm::length(c - e.centre));
+    mx += c.x;
+    my += c.y;
+  }
+  mx /= double(local.size());
+  my /= double(local.size());
+  double cxx = 0, cyy = 0, cxy = 0;
+  for (const glm::vec3& c : local) {
+    const double dx = c.x - mx, dy = c.y - my;
+    cxx += dx * dx;
+    cyy += dy * dy;
+    cxy += dx * dy;
+  }
+  e.orientation = principal_direction(cxx, cyy, cxy);
   if (!finite3(e.centre) || !std::isfinite(e.radius) || !(e.radius > 0) || !std::isfinite(e.orientation))
     return std::nullopt;
   return e;
@@ -323,7 +368,7 @@ FillService::~FillService() {
 }
 
 void FillService::sync(const std::vector<ContainerFill>& fills, const std::vector<Shape>& shapes,
-                       const GeometryService& geometry) {
+                       const GeometryService& geometry, const ImportedMeshes& imported) {
   std::map<std::uint32_t, const Shape*> by_id;
   for (const Shape& s : shapes) by_id.emplace(s.id, &s);
   auto shape_key = [&](std::uint32_t id, std::vector<std::uint64_t>& key) {
@@ -403,9 +448,13 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       auto sit = by_id.find(el);
       const Field* ef = geometry.field(el);
       std::optional<ElementInfo> info;
-      if (sit != by_id.end() && ef && ef->has_positive()) info = describe_element(*sit->second, *frame);
+      if (sit != by_id.end() && ef && ef->has_positive()) {
+        info = describe_element(*sit->second, *frame);
+      } else if (sit != by_id.end() && !sit->second->asset.empty() && imported) {
+        if (const TriMesh* m = imported(el)) info = describe_mesh_element(*m, *frame);
+      }
       if (!info) {
-        g.note += "element shape " + std::to_string(el) + " missing or without a painted field: skipped. ";
+        g.note += "element shape " + std::to_string(el) + " missing, or without a painted field or mesh: skipped. ";
         continue;
       }
       const float v = view.value(info->centre);

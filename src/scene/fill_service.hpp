@@ -65,7 +65,9 @@
 // kSupport), so half their extent would make a cell's sphere three times too big. Why not
 // the mesh: it arrives asynchronously, so results would depend on thread timing (or need a
 // second run when the mesh lands); the stamps are input, there on the same step. An
-// element whose centre is not inside the container (value <= iso) is skipped with a note.
+// imported (glTF) shape has no stamps but its mesh is loaded synchronously with the shape:
+// it is described from its vertices (see sync's `imported`). An element whose centre is
+// not inside the container (value <= iso) is skipped with a note.
 //
 // Synthesis settings: the defaults, but seed = fill.seed and grid_resolution such that a
 // seed-grid cell is ~0.5 x the elements' mean radius (in [96, 384]): at the default 96
@@ -93,6 +95,7 @@
 // collect, the accessors and the destructor are for one (UI) thread; the destructor
 // cancels outstanding jobs and waits for them.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -106,6 +109,7 @@ namespace bs {
 
 class GeometryService;
 class JobPool;
+struct TriMesh;
 
 struct FillGeometry {
   std::uint32_t id = 0;          // ContainerFill::id
@@ -126,8 +130,12 @@ public:
   // Starts / cancels jobs so that every fill of `fills` is (being) computed from the
   // current shapes and their fields in `geometry` (fields must exist: call after
   // GeometryService::sync).
+  // The mesh of an imported (glTF) shape by id, null when it has none: such an element is
+  // described from its mesh vertices instead of paint stamps (same centre / radius /
+  // principal-axis rules). Read during sync() only.
+  using ImportedMeshes = std::function<const TriMesh*(std::uint32_t)>;
   void sync(const std::vector<ContainerFill>& fills, const std::vector<Shape>& shapes,
-            const GeometryService& geometry);
+            const GeometryService& geometry, const ImportedMeshes& imported = {});
   // Picks up clones placed since the last call; true if any fill's clones or state changed.
   bool collect();
   void wait_idle();

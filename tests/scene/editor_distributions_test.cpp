@@ -233,6 +233,41 @@ TEST(FillTool, PenStrokesAfterThePickPaintSubShapesInside) {
   EXPECT_TRUE(act(ed, "fill.run"));
 }
 
+// "Instances of existing shapes": an imported glTF shape placed inside the container is an
+// exemplar element too, and its clones are instances of its mesh.
+TEST(FillTool, AnImportedShapeInsideIsClonedToo) {
+  Editor ed;
+  ed.set_view_aspect(1.6f);
+  double now = 0.0;
+  act(ed, "tool.brush");
+  act(ed, "shape.category", "vessel");
+  for (float off : {-0.05f, 0.0f, 0.05f}) stroke(ed, {0.1f, 0.5f + off}, {0.9f, 0.5f + off}, 40, 1.0f);
+  run_steps(ed, now, 1.0);
+  act(ed, "shape.category", "bacterium");
+  ASSERT_TRUE(act(ed, "shape.import", "bacterium.glb"));  // at the camera target: in the vessel
+  ASSERT_EQ(ed.document().shapes.size(), 2u);
+  const std::uint32_t vessel = ed.document().shapes[0].id, bacterium = ed.document().shapes[1].id;
+  act(ed, "tool.fill");
+  stroke(ed, {0.8f, 0.5f}, {0.8f, 0.5f}, 2);
+  ASSERT_EQ(ed.fill_container(), vessel);
+  ASSERT_TRUE(act(ed, "fill.run"));
+  run_steps(ed, now, 0.1);
+  ASSERT_EQ(ed.fill_geometry().size(), 1u);
+  const FillGeometry& g = ed.fill_geometry()[0];
+  ASSERT_EQ(g.elements, std::vector<std::uint32_t>{bacterium}) << g.note;
+  ASSERT_GE(g.clones.size(), 2u) << g.note;
+  const Field* field = ed.geometry().field(vessel);
+  const TriMesh* mesh = ed.shape_mesh(bacterium);
+  ASSERT_NE(mesh, nullptr);
+  glm::vec3 c(0.0f);
+  for (const glm::vec3& p : mesh->positions) c += p;
+  c /= float(mesh->positions.size());
+  for (const CloneInstance& k : g.clones) {
+    EXPECT_EQ(k.source, bacterium);
+    EXPECT_GT(field->value(glm::vec3(k.model * glm::vec4(c, 1.0f))), float(scalis::kIso));
+  }
+}
+
 // The exemplars are the source of truth and are saved: a scene saved, cleared and loaded
 // back grows the same field and the same clones.
 TEST(SceneFile, SaveAndLoadKeepExemplarsAndFills) {
