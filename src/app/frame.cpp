@@ -58,7 +58,11 @@ void draw_session(Renderer& renderer, Session& session, glm::ivec2 size_px) {
   for (const auto& shape : editor.document().shapes) {
     const TriMesh* mesh = editor.shape_mesh(shape.id);
     if (!mesh || mesh->empty()) continue;  // still being meshed
-    ShapeDraw d{shape.id, editor.shape_mesh_revision(shape.id), mesh, shape.color, false};
+    ShapeDraw d;
+    d.id = shape.id;
+    d.mesh_revision = editor.shape_mesh_revision(shape.id);
+    d.mesh = mesh;
+    d.color = shape.color;
     if (editor.tool() == Tool::fill && shape.id == editor.fill_container()) {
       // The chosen container opens where it was tapped, so the sub-shapes painted into it show.
       d.window = editor.fill_window();

@@ -285,8 +285,6 @@ struct PlaneRun {
   std::size_t part = 0;
   Frame frame;
   glm::vec3 lo{0.0f}, hi{0.0f};  // the part's support boxes, in `frame`
-  glm::vec3 shift{0.0f};         // exemplar chart: element position = first-frame coords + shift
-  float divide = 0.0f;           // x above this: exemplar chart
   std::uint64_t seed = 1;
 };
 
@@ -300,19 +298,10 @@ struct JobInput {
   std::vector<PlaneRun> later;  // further skeleton planes, in part order
 };
 
-// The FieldView of a later plane: synthesis chart (x <= divide) = the run's frame, bounds
-// restricted to the part; exemplar chart (x > divide, outside the bounds) = the first
-// frame shifted, where the exemplar elements keep their first-frame coordinates.
-synth::FieldView make_later_view(const Field& field, const Frame& first, const PlaneRun& run) {
-  synth::FieldView v;
-  v.value = [f = &field, first, run](glm::vec3 p) {
-    return p.x > run.divide ? f->value(first.to_world(p - run.shift)) : f->value(run.frame.to_world(p));
-  };
-  v.gradient = [f = &field, first, run](glm::vec3 p) {
-    return p.x > run.divide ? first.dir_to_local(f->gradient(first.to_world(p - run.shift)))
-                            : run.frame.dir_to_local(f->gradient(run.frame.to_world(p)));
-  };
-  v.iso = float(scalis::kIso);
+// The FieldView of a later plane: the container's field in the run's frame, bounds
+// restricted to the part.
+synth::FieldView make_later_view(const Field& field, const PlaneRun& run) {
+  synth::FieldView v = make_view(field, run.frame);
   v.bounds_min = run.lo;
   v.bounds_max = run.hi;
   return v;
@@ -485,12 +474,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         g.note += "container's part geometry unavailable: only its first plane filled. ";
       } else {
         float rmean = 0.0f;
-        glm::vec2 elo(std::numeric_limits<float>::max()), ehi(-std::numeric_limits<float>::max());
-        for (const auto& el : input->elements) {
-          rmean += el.radius;
-          elo = glm::min(elo, glm::vec2(el.position) - glm::vec2(el.radius));
-          ehi = glm::max(ehi, glm::vec2(el.position) + glm::vec2(el.radius));
-        }
+        for (const auto& el : input->elements) rmean += el.radius;
         rmean /= float(input->elements.size());
         std::vector<Frame> filled{*frame};
         for (std::size_t k = 1; k < cshape.parts.size(); ++k) {
@@ -517,12 +501,6 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
             run.hi = glm::max(run.hi, l);
           }
           if (!finite3(run.lo) || !finite3(run.hi)) continue;
-          // The exemplar chart sits beyond the bounds by more than any Newton projection
-          // of an exemplar seed can move (a few grid cells + a spacing).
-          const float margin = std::max(run.hi.x - run.lo.x, run.hi.y - run.lo.y) + (ehi.x - elo.x) +
-                               (ehi.y - elo.y) + 10.0f * rmean;
-          run.divide = run.hi.x + 0.5f * margin;
-          run.shift = {run.hi.x + margin - elo.x, 0.0f, 0.0f};
           run.seed = fill.seed + 0x9E3779B97F4A7C15ull * std::uint64_t(k);
           input->later.push_back(run);
         }
@@ -595,7 +573,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       // Further skeleton planes, in part order (see the header, "Several planes").
       for (std::size_t r = 0; r < input->later.size(); ++r) {
         const PlaneRun& run = input->later[r];
-        const synth::FieldView lview = make_later_view(input->field, input->frame, run);
+        const synth::FieldView lview = make_later_view(input->field, run);
         std::size_t placed_here = 0;
         synth::ContainerSettings ls;
         ls.seed = run.seed;
@@ -603,13 +581,13 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         ls.grid_resolution = grid_resolution_for(lview, input->elements);
         ls.job = token;
         ls.job.progress = [s = slot.get(), runs, r](float f) { s->progress.store((float(r + 1) + f) / runs); };
-        // The exemplar elements in the exemplar chart: their first-frame coordinates.
-        std::vector<synth::ContainerElement> elements = input->elements;
-        for (auto& e : elements) e.position += run.shift;
+        // The first plane's analysis, as it is: the exemplar's iso-line clusters (values,
+        // spacing, angles to the iso-line, depths about their plane) walked on this
+        // plane's iso-lines of the same field.
+        ls.analysis = &result->analysis;
         ls.on_clone = [&](const synth::ContainerClone& c) {
           if (c.from_exemplar) return;
           if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
-          if (!(c.position.x <= run.divide)) return;  // not in the part's plane (cannot happen: walks stay in bounds)
           if (!sphere_inside(lview, c.position, c.radius, dirs)) {
             ++poked_out;
             return;
@@ -631,7 +609,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
           std::lock_guard lock(slot->mutex);
           if (slot->generation == gen) slot->pending.push_back(ci);
         };
-        auto lres = synth::distribute_in_container(lview, elements, ls);
+        auto lres = synth::distribute_in_container(lview, input->elements, ls);
         if (!lres) {
           slot->progress.store(1.0f);
           return;

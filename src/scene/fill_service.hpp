@@ -24,14 +24,13 @@
 // job: FieldView in that part's frame, bounds = that part's primitive support boxes
 // (ShapeField::parts[k].bounds, 8 corners into its frame), so the seed grid - which is
 // what seeds the walks there - covers that branch only, not the whole container again.
-// The exemplar is the SAME elements, analysed as in the first plane: the view has a
-// second chart beyond the bounds (x > a divide, never walked: the walks stay in bounds)
-// where the field is seen in the first frame, shifted, and the elements keep their
-// first-frame coordinates there. So each iso-line cluster gets the same values, spacing,
-// tangent angles and depths (about its own plane) as in the first run, and the synthesis
-// walks the branch plane's iso-lines of the same field. Why not the elements' own 3D
-// positions in the branch frame: their depth would be their distance to the branch plane
-// (metres of "depth" for a cell far along the band) and their in-plane positions the
+// The exemplar is the SAME elements with the first plane's analysis, given to the run as
+// it is (synth::ContainerSettings::analysis): each iso-line cluster keeps the values,
+// spacing, tangent angles and depths (about its own plane) it had in the first run, and
+// the synthesis walks the branch plane's iso-lines of the same field; the elements serve
+// as templates only (not placed again, not walk seeds). Why not analyse the elements at
+// their own 3D positions in the branch frame: their depth would be their distance to the
+// branch plane (far along the band, many radii) and their in-plane positions the
 // projection onto it (pairs one behind the other collapse, values fall outside the tube),
 // which at 75-90 degrees gives meaningless clusters. Seed of run k: fill.seed +
 // 0x9E3779B97F4A7C15 * k. A clone of a later run is dropped when its sphere is not inside

@@ -241,8 +241,9 @@ public:
   bool full() const { return m_out.clones.size() >= m_st.max_clones; }
 
   bool run(const std::vector<int>& valid) {
+    // The person's own elements are placed first - in their own plane only.
     for (int i : valid) {
-      if (full()) break;
+      if (full() || m_st.analysis) break;
       const ContainerElement& e = m_el[std::size_t(i)];
       ContainerClone c{e.position, e.radius, e.orientation, e.shape_id, -1, i, true};
       for (std::size_t k = 0; k < m_out.analysis.clusters.size(); ++k)
@@ -436,7 +437,7 @@ private:
     std::vector<glm::vec2> seeds;
     std::vector<int> seed_comp;
     for (int e : c.elements) {
-      if (c.extension) break;
+      if (c.extension || m_st.analysis) break;  // elements of another plane seed nothing here
       seeds.push_back(glm::vec2(m_el[std::size_t(e)].position));
       const int ni = node_index(seeds.back());
       seed_comp.push_back(ni >= 0 ? comp[std::size_t(ni)] : -1);
@@ -529,7 +530,7 @@ std::optional<ContainerResult> distribute_in_container(const FieldView& field,
     return out;
   }
   const Grid grid = build_grid(field, settings.plane_z, settings.grid_resolution);
-  out.analysis = analyse_impl(field, elements, valid, settings, &grid);
+  out.analysis = settings.analysis ? *settings.analysis : analyse_impl(field, elements, valid, settings, &grid);
   Distributor d(field, elements, settings, out, grid);
   if (!d.run(valid)) return std::nullopt;
   if (out.clones.size() >= settings.max_clones) out.note += "stopped at max_clones. ";

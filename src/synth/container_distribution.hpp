@@ -118,6 +118,11 @@ struct ContainerSettings {
   bool extend_values = true;
   std::function<void(const ContainerClone&)> on_clone;
   JobControl job;
+  // A further skeleton plane of the same container (scene/fill_service.hpp): the analysis
+  // made in the exemplar's own plane, used as it is. The elements then only serve as
+  // templates (radius, depth about their plane, orientation, shape): they are neither
+  // placed nor used as walk seeds, since they lie in another plane. Null: analyse here.
+  const ContainerAnalysis* analysis = nullptr;
 };
 
 struct ContainerResult {
