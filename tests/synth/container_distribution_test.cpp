@@ -82,6 +82,30 @@ TEST(ContainerDistribution, TubeIsFilledInsideWithoutInterpenetration) {
   EXPECT_GT(std::sqrt(zz / double(r.clones.size())), 0.03);
 }
 
+// A further skeleton plane (scene/fill_service.hpp): a given analysis is used as it is, the
+// elements only as templates - none placed again, none a walk seed - and the plane is
+// still filled from its own iso-lines.
+TEST(ContainerDistribution, AGivenAnalysisFillsAnotherPlaneFromTemplates) {
+  const CapsuleField f = tube();
+  const FieldView v = tube_view(f);
+  const auto ex = tube_exemplar();
+  ContainerSettings st;
+  st.seed = 5;
+  const ContainerAnalysis analysis = analyse_container(v, ex, st);
+  ASSERT_FALSE(analysis.clusters.empty());
+  // The "other plane": the same tube seen from its side (x along the axis, y the former
+  // depth), the templates keeping their own depths.
+  CapsuleField side({{{-3, 0, 0}, {3, 0, 0}}});
+  const FieldView sv = side.view({-4.5f, -2, -2}, {4.5f, 2, 2});
+  st.analysis = &analysis;
+  const auto r = distribute_in_container(sv, ex, st);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->analysis.clusters.size(), analysis.clusters.size());
+  EXPECT_GT(r->clones.size(), ex.size()) << "the plane is filled";
+  for (const auto& c : r->clones) EXPECT_FALSE(c.from_exemplar) << "templates are not placed again";
+  expect_inside_and_apart(sv, *r);
+}
+
 TEST(ContainerDistribution, EveryBranchOfAYIsReached) {
   const CapsuleField f = y_shape();
   const FieldView v = y_view(f);
