@@ -54,7 +54,7 @@ struct ShapeDraw {
   glm::mat4 model{1.0f};  // object (mesh) units to world; animation moves shapes without re-upload
   // More placements of the same mesh and material (the clones of a container filling):
   // each is drawn, culled and depth-sorted like the shape itself; the mesh is uploaded once.
-  std::span<const glm::mat4> instances;
+  std::span<const glm::mat4> instances{};
   // A see-through window into the shape: world centre (xyz) and radius (w); the surface is
   // fully transparent within 0.8 w and fades out up to w. w <= 0: none.
   glm::vec4 window{0.0f};
