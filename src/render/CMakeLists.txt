@@ -13,6 +13,8 @@ set(BS_SHADER_FILES
   ui_rect.frag
   shape.vert
   shape.frag
+  shape_depth.vert
+  depth_only.frag
   region_stamp.vert
   region_stamp.frag
   region_composite.vert

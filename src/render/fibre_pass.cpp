@@ -282,7 +282,7 @@ void FibrePass::sync(std::span<const FibreDraw> fields) {
   m_stats.resident = m_fields.size();
 }
 
-void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px) {
+void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px, bool again) {
   if (!m_ready || fields.empty() || view_px.y < 1) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
   const glm::vec3 eye = camera.eye();
@@ -295,8 +295,13 @@ void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, gl
     auto it = m_fields.find(f.id);
     if (it == m_fields.end() || it->second.frame != m_frame) continue;
     GpuField& g = it->second;
-    if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
-    g.drawn = m_frame;
+    if (again) {
+      if (g.redrawn == m_frame) continue;
+      g.redrawn = m_frame;
+    } else {
+      if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
+      g.drawn = m_frame;
+    }
     if (!g.vao || g.index_count == 0) continue;  // every stroke refused at upload
     const glm::dmat4 to_world(f.field_to_world);
     const double det = glm::determinant(glm::dmat3(to_world));
@@ -354,6 +359,7 @@ void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, gl
     glUniform1f(m_u.gap, float(std::max(0.0, -cam_z)));
     glBindVertexArray(g.vao);
     glDrawElementsInstanced(GL_TRIANGLES, GLsizei(g.index_count), GL_UNSIGNED_INT, nullptr, GLsizei(layers));
+    if (again) continue;  // counted by the first draw
     ++m_stats.fields_drawn;
     m_stats.strokes_drawn += g.strokes;
     m_stats.instances += g.strokes * std::size_t(layers);

@@ -131,8 +131,9 @@ public:
   // listed with null/empty strokes). Cheap when nothing changed (a map walk).
   void sync(std::span<const FibreDraw> fields);
   // Draws the synced fields into the bound framebuffer (viewport of view_px already set),
-  // depth tested against its depth buffer, not written.
-  void draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px);
+  // depth tested against its depth buffer, not written. again = true: a second draw in the
+  // same frame (over membranes, after their depth: see Renderer), not counted in the stats.
+  void draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px, bool again = false);
 
   const FibrePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -145,7 +146,8 @@ private:
     std::size_t index_count = 0;
     std::size_t strokes = 0;  // strokes in the buffers
     std::uint64_t frame = 0;  // last frame listed (sync)
-    std::uint64_t drawn = 0;  // last frame drawn (draw)
+    std::uint64_t drawn = 0;    // last frame drawn (draw)
+    std::uint64_t redrawn = 0;  // last frame drawn again (draw, again = true)
   };
   // Two per stroke point (the ribbon's sides); shaders/fibre.vert declares the same.
   struct Vertex {

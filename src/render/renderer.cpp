@@ -330,7 +330,20 @@ void Renderer::draw_3d_with_fibres(const FrameInput& in) {
   const std::span<const ShapeDraw> all(m_split_scratch);
   if (opaque > 0) m_shapes.draw(all.first(opaque), *in.camera, m_camera_moved);
   m_fibres.draw(in.fibres, *in.camera, in.size);
-  if (opaque < all.size()) m_shapes.draw(all.subspan(opaque), *in.camera, m_camera_moved);
+  if (opaque < all.size()) {
+    const auto transparent = all.subspan(opaque);
+    m_shapes.draw(transparent, *in.camera, m_camera_moved);
+    // Fibres in front of a membrane: the membrane's depth, then the fibres again, which
+    // now pass only where they lie in front of it and are drawn over it, untinted. About a
+    // third of the 3D pass on llvmpipe, so a moving camera goes without (the fibres are
+    // tinted for those frames) and the first still frame redraws with it.
+    if (m_camera_moved) {
+      m_fibres_over_membranes_skipped = true;
+    } else {
+      m_shapes.draw(transparent, *in.camera, false, ShapePass::Mode::transparent_front_depth);
+      m_fibres.draw(in.fibres, *in.camera, in.size, true);
+    }
+  }
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 }
@@ -401,14 +414,16 @@ void Renderer::draw(const FrameInput& in) {
     m_sheet_valid = true;
     m_stats.sheet_rebaked = true;
     m_sheet_in_motion = false;
+    m_fibres_over_membranes_skipped = false;
     if (!m_shape_keys.empty() || !m_fibre_keys.empty()) {
       ensure_sheet_depth();
       glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
       glDepthMask(GL_TRUE);
       glClear(GL_DEPTH_BUFFER_BIT);
       draw_3d(in);
-      // Only a picture drawn from motion meshes needs redrawing once the camera stops.
-      m_sheet_in_motion = m_shapes.stats().motion_meshes > 0;
+      // Only a picture drawn with motion shortcuts (motion meshes, fibres left under the
+      // membranes) needs redrawing once the camera stops.
+      m_sheet_in_motion = m_shapes.stats().motion_meshes > 0 || m_fibres_over_membranes_skipped;
       m_stats.shapes_in_motion = m_sheet_in_motion;
       m_stats.shapes_rendered = true;
     }

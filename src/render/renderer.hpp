@@ -25,12 +25,14 @@
 // a screenshot, a golden image, a person looking - is always the full one. With neither
 // shapes nor fibres the frame is exactly the ink-only path (no depth buffer, no 3D state).
 //
-// 3D order: opaque shapes (depth written), then the fibres (depth tested, not written),
-// then the transparent shapes. Fibres are the background of the scene (paper 6.2), so a
-// membrane is far more often in front of them than behind: drawn before the membranes,
-// they show through them, tinted, as they should. The price: a fibre in front of a
-// transparent shape is still blended under it (the membrane's blend covers it), since the
-// fibres write no depth and the two are not sorted together.
+// 3D order: opaque shapes (depth written), the fibres (depth tested, not written), the
+// transparent shapes, then - with fibres and transparent shapes both present - the
+// transparent shapes' front faces into the depth buffer only and the fibres again: a fibre
+// behind a membrane is seen through it, tinted; one in front of it passes the second
+// depth test and is drawn over it, as it should. The price: a fibre in front of a
+// membrane is blended twice (under and over it), which shows only on faint far strokes,
+// and the pass costs about a third of the 3D pass on llvmpipe: while the camera moves it is
+// skipped (with the motion meshes), and the first still frame is drawn with it.
 //
 // Every GL object is created in init() or lazily in draw(), and freed in the destructor:
 // call all three on the render thread, with the context current.
@@ -174,7 +176,8 @@ private:
   std::vector<ShapeDraw> m_split_scratch;  // draw_3d_with_fibres' opaque / transparent lists
   glm::mat4 m_view_key{0.0f}, m_projection_key{0.0f};
   bool m_camera_moved = false;  // this frame's camera differs from the last 3D frame's
-  bool m_sheet_in_motion = false;  // the sheet's 3D layer was drawn from the motion meshes
+  bool m_sheet_in_motion = false;  // the sheet's 3D layer was drawn with motion shortcuts
+  bool m_fibres_over_membranes_skipped = false;  // this bake left fibres under the membranes
   ShapePass m_shapes;
   FibrePass m_fibres;
   RegionPreview m_region;

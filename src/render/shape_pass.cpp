@@ -45,7 +45,9 @@ std::vector<glm::vec3> area_weighted_normals(const TriMesh& mesh) {
   return n;
 }
 
-struct Layer {
+}  // namespace
+
+struct ShapePass::Layer {
   float key;
   std::uint32_t id;
   int pass;  // 0 back faces, 1 front faces
@@ -54,8 +56,6 @@ struct Layer {
   const glm::mat4* model;  // s.model or one of s.instances
   std::uint32_t instance;  // 0: the shape itself, i + 1: instances[i] (sort tie-break)
 };
-
-}  // namespace
 
 ShapePass::~ShapePass() {
   for (auto& [id, g] : m_meshes) destroy(g);
@@ -74,6 +74,11 @@ std::expected<void, std::string> ShapePass::init() {
   m_u_color = m_program.uniform("u_color");
   m_u_ink = m_program.uniform("u_ink");
   m_u_outline = m_program.uniform("u_outline_px");
+  auto d = GlProgram::build("shape_depth.vert", "depth_only.frag");
+  if (!d) return std::unexpected(d.error());
+  m_depth_program = std::move(*d);
+  m_u_depth_model_view = m_depth_program.uniform("u_model_view");
+  m_u_depth_projection = m_depth_program.uniform("u_projection");
   m_u_window = m_program.uniform("u_window");
   m_ready = true;
   return {};
@@ -193,7 +198,8 @@ void ShapePass::sync(std::span<const ShapeDraw> shapes) {
   m_stats.resident = m_meshes.size();
 }
 
-void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving) {
+void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving, Mode mode) {
+  const bool depth_only = mode == Mode::transparent_front_depth;
   if (!m_ready) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
   const glm::vec3 eye = camera.eye();
@@ -211,13 +217,23 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
   for (glm::vec4& p : planes) p /= std::max(glm::length(glm::vec3(p)), 1e-20f);
 
   std::vector<Layer> opaque, layers;
+  std::vector<std::uint32_t> depth_ids;  // depth_only: ids already listed
   for (const ShapeDraw& s : shapes) {
     if (!s.mesh || s.mesh->empty()) continue;
     auto it = m_meshes.find(s.id);
     if (it == m_meshes.end() || it->second.frame != m_frame) continue;
     GpuMesh& g = it->second;
-    if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
-    g.drawn = m_frame;
+    if (depth_only) {
+      // Transparent shapes whose front surface hides what is behind it (a see-through
+      // window lets it through: such a shape is left out). Drawn again after the colour
+      // pass, so the frame's "drawn" marks are not used here.
+      if (!(s.color.a > 0.0f && s.color.a < 0.999f) || (s.window.w > 0.0f && finite(s.window))) continue;
+      if (std::find(depth_ids.begin(), depth_ids.end(), s.id) != depth_ids.end()) continue;
+      depth_ids.push_back(s.id);
+    } else {
+      if (g.drawn == m_frame) continue;  // a repeated id: the first entry only (sync() counted it)
+      g.drawn = m_frame;
+    }
     if (!g.valid) continue;
     if (!std::isfinite(s.color.a)) continue;
     // The shape itself, then its instances (clones of a cell share its GPU mesh): each
@@ -235,10 +251,12 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
       bool outside = false;
       for (const glm::vec4& p : planes) outside = outside || glm::dot(glm::vec3(p), c) + p.w < -r;
       if (outside) {
-        ++m_stats.culled;
+        if (!depth_only) ++m_stats.culled;
         continue;
       }
-      if (s.color.a >= 0.999f) {
+      if (depth_only) {
+        opaque.push_back({dist - r, s.id, 1, &s, &g, &model, k});  // front faces, front to back
+      } else if (s.color.a >= 0.999f) {
         opaque.push_back({dist - r, s.id, 1, &s, &g, &model, k});
       } else if (s.color.a > 0.0f) {
         layers.push_back({dist + r, s.id, 0, &s, &g, &model, k});
@@ -258,6 +276,10 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
   });
   if (opaque.empty() && layers.empty()) return;
 
+  if (depth_only) {
+    draw_depth(opaque, view, proj, moving);
+    return;
+  }
   glUseProgram(m_program.id());
   glUniformMatrix4fv(m_u_projection, 1, GL_FALSE, &proj[0][0]);
   glUniform1f(m_u_noise_frequency, look.noise_frequency);
@@ -309,6 +331,33 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
 
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+}
+
+void ShapePass::draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj, bool moving) {
+  glUseProgram(m_depth_program.id());
+  glUniformMatrix4fv(m_u_depth_projection, 1, GL_FALSE, &proj[0][0]);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  glCullFace(GL_BACK);
+  for (const Layer& l : layers) {
+    const GpuMesh& g = *static_cast<const GpuMesh*>(l.gpu);
+    const glm::mat4 mv = view * *l.model;
+    glUniformMatrix4fv(m_u_depth_model_view, 1, GL_FALSE, &mv[0][0]);
+    glBindVertexArray(g.vao);
+    const bool lod = moving && g.lod_count > 0;
+    glDrawElements(GL_TRIANGLES, GLsizei(lod ? g.lod_count : g.index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(lod ? g.lod_first * sizeof(std::uint32_t) : 0));
+  }
+  glBindVertexArray(0);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glEnable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
 }

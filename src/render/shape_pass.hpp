@@ -109,7 +109,11 @@ public:
   // Draws the synced shapes into the bound framebuffer (viewport already set), which must
   // have a depth buffer cleared by the caller. Shapes whose bounding sphere is outside the
   // view frustum are skipped (ShapePassStats::culled).
-  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving = false);
+  // color: the shapes as described above. transparent_front_depth: only the depth of the
+  // transparent shapes' front faces (no colour, no stats), written over what is there - the
+  // renderer uses it to draw the fibres in front of membranes over them.
+  enum class Mode { color, transparent_front_depth };
+  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving = false, Mode mode = Mode::color);
 
   const ShapePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -128,10 +132,14 @@ private:
     std::uint64_t drawn = 0;  // last frame drawn (draw)
   };
   void upload(GpuMesh& g, const TriMesh& mesh);
+  struct Layer;
+  void draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj, bool moving);
   void destroy(GpuMesh& g);
 
   bool m_ready = false;
   GlProgram m_program;
+  GlProgram m_depth_program;  // positions only: Mode::transparent_front_depth
+  GLint m_u_depth_model_view = -1, m_u_depth_projection = -1;
   GLint m_u_model_view = -1, m_u_projection = -1, m_u_normal = -1, m_u_noise_frequency = -1, m_u_seed = -1,
         m_u_color = -1, m_u_ink = -1, m_u_outline = -1, m_u_window = -1;
   std::map<std::uint32_t, GpuMesh> m_meshes;

@@ -539,5 +539,53 @@ TEST_F(FibreRenderTest, OpaqueShapesHideFibresAndMembranesShowThem) {
   }
 }
 
+// A fibre in front of a membrane is drawn over it (the membrane's front depth, then the
+// fibres again), one behind it is seen through it, tinted; a moving camera skips the pass
+// and the first still frame brings it back.
+TEST_F(FibreRenderTest, FibresInFrontOfAMembraneAreDrawnOverIt) {
+  Camera cam;
+  cam.distance = 30.0f;
+  cam.aspect = float(kSize.x) / float(kSize.y);
+  const TriMesh ball = sphere(4.0f);
+  ShapeDraw s;
+  s.id = 1;
+  s.mesh_revision = 1;
+  s.mesh = &ball;
+  s.color = {0.9f, 0.3f, 0.3f, 0.5f};
+  const glm::vec4 blue{0.1f, 0.1f, 0.6f, 1.0f};
+  for (float z : {8.0f, -8.0f}) {  // world depth of the fibre: in front of / behind the sphere
+    const glm::mat4 frame = facing_frame(z);
+    const std::vector<synth::Stroke3D> strokes{line({-20, 0, 0}, {20, 0, 0}, blue, 1.2f, 24)};
+    FibreDraw f{1, 1, &strokes, frame, kH, 1, false};
+    FrameInput in;
+    in.size = kSize;
+    in.camera = &cam;
+    in.fibres = std::span<const FibreDraw>(&f, 1);
+    const RgbaImage fibre_only = render_once(in);
+    in.shapes = std::span<const ShapeDraw>(&s, 1);
+    const RgbaImage both = render_once(in);
+    const glm::vec2 centre = project_px(cam, frame, {0, 0, 0});
+    if (z > 0)
+      EXPECT_LT(difference(both, fibre_only, centre, 0), 0.05f) << "in front: untinted";
+    else
+      EXPECT_GT(difference(both, fibre_only, centre, 0), 0.2f) << "behind: seen through the membrane";
+    if (z > 0) {
+      // The same frame while the camera moves: tinted (pass skipped); still again: over it.
+      Renderer r;
+      ASSERT_TRUE(r.init().has_value());
+      (void)render(r, in);
+      Camera moved = cam;
+      moved.yaw += 1e-4f;
+      in.camera = &moved;
+      const RgbaImage moving = render(r, in);
+      EXPECT_TRUE(r.stats().shapes_in_motion);
+      EXPECT_GT(difference(moving, fibre_only, centre, 0), 0.1f);
+      const RgbaImage still = render(r, in);
+      EXPECT_TRUE(r.stats().sheet_rebaked);
+      EXPECT_LT(difference(still, fibre_only, centre, 0), 0.05f);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bs
