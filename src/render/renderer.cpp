@@ -397,7 +397,7 @@ void Renderer::draw(const FrameInput& in) {
   m_shapes.sync(in.shapes);
   m_fibres.sync(in.fibres);
   if (shapes_changed(in)) m_sheet_valid = false;
-  // The camera has stopped: the picture drawn from the motion meshes is redrawn in full.
+  // The camera has stopped: a picture drawn with motion shortcuts is redrawn in full.
   else if (m_sheet_in_motion) m_sheet_valid = false;
   glViewport(0, 0, in.size.x, in.size.y);
 
