@@ -158,12 +158,19 @@ TEST(Camera, ZoomingPastTheNearestDistanceFliesForward) {
   EXPECT_NEAR(moved, Camera::kMinDistance * 2 - Camera::kMinDistance * 0.25f, 1e-4f);
 }
 
-// A horizontal vessel band across the view, and three round cells painted inside it.
-void paint_vessel_with_cells(Editor& ed, double& now) {
+// A horizontal vessel band across the view (three overlapping passes `spread` apart),
+// committed.
+void paint_vessel(Editor& ed, double& now, float spread = 0.04f, float x0 = 0.15f, float x1 = 0.85f,
+                  float pressure = 0.9f) {
   act(ed, "tool.brush");
   act(ed, "shape.category", "vessel");
-  for (float off : {-0.04f, 0.0f, 0.04f}) stroke(ed, {0.15f, 0.5f + off}, {0.85f, 0.5f + off}, 40, 0.9f);
+  for (float off : {-spread, 0.0f, spread}) stroke(ed, {x0, 0.5f + off}, {x1, 0.5f + off}, 40, pressure);
   run_steps(ed, now, 1.0);
+}
+
+// The band, and three round cells painted inside it.
+void paint_vessel_with_cells(Editor& ed, double& now) {
+  paint_vessel(ed, now);
   act(ed, "shape.category", "red_cell");
   for (float x : {0.3f, 0.45f, 0.6f}) {
     stroke(ed, {x, 0.5f}, {x + 0.004f, 0.5f}, 4, 0.5f);
@@ -218,10 +225,7 @@ TEST(FillTool, PenStrokesAfterThePickPaintSubShapesInside) {
   Editor ed;
   ed.set_view_aspect(1.6f);
   double now = 0.0;
-  act(ed, "tool.brush");
-  act(ed, "shape.category", "vessel");
-  for (float off : {-0.04f, 0.0f, 0.04f}) stroke(ed, {0.15f, 0.5f + off}, {0.85f, 0.5f + off}, 40, 0.9f);
-  run_steps(ed, now, 1.0);
+  paint_vessel(ed, now);
   act(ed, "tool.fill");
   stroke(ed, {0.5f, 0.5f}, {0.5f, 0.5f}, 2);
   ASSERT_NE(ed.fill_container(), 0u);
@@ -239,10 +243,7 @@ TEST(FillTool, AnImportedShapeInsideIsClonedToo) {
   Editor ed;
   ed.set_view_aspect(1.6f);
   double now = 0.0;
-  act(ed, "tool.brush");
-  act(ed, "shape.category", "vessel");
-  for (float off : {-0.05f, 0.0f, 0.05f}) stroke(ed, {0.1f, 0.5f + off}, {0.9f, 0.5f + off}, 40, 1.0f);
-  run_steps(ed, now, 1.0);
+  paint_vessel(ed, now, 0.05f, 0.1f, 0.9f, 1.0f);  // wide enough for the bacterium
   act(ed, "shape.category", "bacterium");
   ASSERT_TRUE(act(ed, "shape.import", "bacterium.glb"));  // at the camera target: in the vessel
   ASSERT_EQ(ed.document().shapes.size(), 2u);

@@ -101,9 +101,8 @@ struct Doc {
   std::vector<ContainerFill> fills;
 };
 
-Doc case_study(std::uint64_t seed = 1) {
-  Doc d;
-  d.shapes.push_back(vessel());
+// The exemplar cells as shapes, and one fill of the vessel listing them.
+void add_exemplar_and_fill(Doc& d, std::uint64_t seed) {
   d.cells = exemplar_cells();
   ContainerFill f;
   f.id = 1;
@@ -115,6 +114,12 @@ Doc case_study(std::uint64_t seed = 1) {
     f.elements.push_back(c.id);
   }
   d.fills.push_back(f);
+}
+
+Doc case_study(std::uint64_t seed = 1) {
+  Doc d;
+  d.shapes.push_back(vessel());
+  add_exemplar_and_fill(d, seed);
   return d;
 }
 
@@ -491,17 +496,7 @@ Doc two_plane_doc(std::uint64_t seed = 1, bool second_in_front = false) {
   s.parts.push_back(branch);
   s.revision = 1;
   d.shapes.push_back(s);
-  d.cells = exemplar_cells();
-  ContainerFill f;
-  f.id = 1;
-  f.container = kVessel;
-  f.seed = seed;
-  f.revision = 1;
-  for (const Cell& c : d.cells) {
-    d.shapes.push_back(cell_shape(c));
-    f.elements.push_back(c.id);
-  }
-  d.fills.push_back(f);
+  add_exemplar_and_fill(d, seed);
   return d;
 }
 

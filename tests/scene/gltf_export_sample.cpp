@@ -2,10 +2,15 @@
 // a translucent vessel-like capsule, an opaque cell mesh instanced three times (one clone
 // mirrored), a large mesh that needs 32-bit indices, flow lines and bacteria points.
 //
+// The file is read back with our own importer before the validator sees it: the six
+// placed triangle meshes (a vessel, three cell instances, a box, the big mesh) must come
+// back, or the program fails (exit 1) and so does the test that runs it.
+//
 //   gltf_export_sample OUT.glb
 #include <cstdio>
 
 #include "scene/gltf_export.hpp"
+#include "scene/gltf_import.hpp"
 #include "scene/gltf_test_util.hpp"
 
 int main(int argc, char** argv) {
@@ -55,6 +60,15 @@ int main(int argc, char** argv) {
   };
   if (auto ok = export_glb(argv[1], scene); !ok) {
     std::fprintf(stderr, "%s\n", ok.error().c_str());
+    return 1;
+  }
+  auto back = import_gltf(argv[1]);
+  if (!back) {
+    std::fprintf(stderr, "CHECK failed: the sample does not import back: %s\n", back.error().message().c_str());
+    return 1;
+  }
+  if (back->meshes.size() != 6) {
+    std::fprintf(stderr, "CHECK failed: %zu placed triangle meshes read back, 6 written\n", back->meshes.size());
     return 1;
   }
   std::printf("wrote %s\n", argv[1]);
