@@ -28,7 +28,7 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bioske
 
 # The core modules; each one's target_link_libraries line is its dependency rule.
 # Order matters only in that a module comes after the ones it links.
-foreach(module core input sketch implicit mesh synth anim story scene bench)
+foreach(module core input sketch implicit mesh synth model draw derive anim story io edit bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

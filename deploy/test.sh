@@ -13,10 +13,10 @@ export MESA_SHADER_CACHE_DIR="$PWD/build/mesa-shader-cache"
 mkdir -p "$MESA_SHADER_CACHE_DIR"
 export MESA_GLES_VERSION_OVERRIDE=3.0
 
-# The Khronos glTF validator (npm package pinned in tests/scene/package.json) checks our
+# The Khronos glTF validator (npm package pinned in tests/io/package.json) checks our
 # exports; without Node.js or the registry its test reports itself skipped, never passed.
-if [ -f tests/scene/package.json ]; then
-  (cd tests/scene && npm ci --silent --no-audit --no-fund) || echo "test: npm could not install the glTF validator; its test will be skipped"
+if [ -f tests/io/package.json ]; then
+  (cd tests/io && npm ci --silent --no-audit --no-fund) || echo "test: npm could not install the glTF validator; its test will be skipped"
 fi
 
 echo "== core-only build (no GL) =="

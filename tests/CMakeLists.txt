@@ -10,7 +10,7 @@ target_compile_definitions(bs_test_util INTERFACE
   BIOSKETCH_CONTENT="${CMAKE_SOURCE_DIR}/content")
 
 # Core tests: built by every configuration, the core-only one included.
-foreach(module core input sketch implicit mesh synth anim story scene bench)
+foreach(module core input sketch implicit mesh synth model derive anim story io edit bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

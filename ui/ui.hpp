@@ -26,7 +26,7 @@
 #include <glm/vec2.hpp>
 
 #include "input/pointer_event.hpp"
-#include "ui/draw_list.hpp"
+#include "draw/overlay_list.hpp"
 #include "ui/ui_spec.hpp"
 
 namespace bs::ui {

@@ -9,7 +9,7 @@ add_library(bs_app
   bench_render.cpp
 )
 target_link_libraries(bs_app
-  PUBLIC bs_core bs_input bs_scene bs_ui bs_render bs_platform bs_bench
+  PUBLIC bs_core bs_input bs_edit bs_ui bs_render bs_platform bs_bench
   PRIVATE SDL2::SDL2 PkgConfig::GLES)
 
 add_executable(biosketch main.cpp)

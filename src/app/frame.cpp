@@ -6,7 +6,7 @@
 
 #include "render/fibre_pass.hpp"
 #include "render/shape_pass.hpp"
-#include "scene/fill_service.hpp"
+#include "derive/fill_service.hpp"
 
 namespace bs::app {
 

@@ -2,7 +2,7 @@
 
 #include "core/log.hpp"
 #include "core/paths.hpp"
-#include "scene/geometry_service.hpp"
+#include "derive/geometry_service.hpp"
 
 namespace bs::app {
 

@@ -15,7 +15,7 @@
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
 #include "input/trace_recorder.hpp"
-#include "scene/editor.hpp"
+#include "edit/editor.hpp"
 #include "ui/ui.hpp"
 
 namespace bs::app {

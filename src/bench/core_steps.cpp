@@ -9,10 +9,10 @@
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
 #include "core/job_pool.hpp"
-#include "scene/editor.hpp"
-#include "scene/fibre_service.hpp"
-#include "scene/fill_service.hpp"
-#include "scene/geometry_service.hpp"
+#include "edit/editor.hpp"
+#include "derive/fibre_service.hpp"
+#include "derive/fill_service.hpp"
+#include "derive/geometry_service.hpp"
 
 namespace bs::bench {
 

@@ -37,7 +37,8 @@ add_library(bs_render
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}
 )
-# bs_scene for Camera, bs_mesh for TriMesh, bs_synth for Stroke3D (all GL-free).
+# The renderer reads plain data only: draw lists (bs_draw), Camera (bs_model), TriMesh
+# (bs_mesh), Stroke3D (bs_synth), strokes (bs_sketch). Never the editor or the services.
 target_link_libraries(bs_render
-  PUBLIC bs_core bs_sketch bs_mesh bs_scene bs_synth bs_ui PkgConfig::GLES
+  PUBLIC bs_draw bs_model bs_mesh bs_synth bs_sketch bs_core PkgConfig::GLES
   PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer)

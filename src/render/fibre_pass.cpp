@@ -9,7 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 
-#include "scene/camera.hpp"
+#include "model/camera.hpp"
 #include "sketch/stroke_ribbon.hpp"
 
 namespace bs {

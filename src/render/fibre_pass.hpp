@@ -73,7 +73,7 @@ struct FibreDraw {
   std::uint32_t id = 0;
   std::uint64_t revision = 0;                         // bump whenever *strokes change
   const std::vector<synth::Stroke3D>* strokes = nullptr;  // field coordinates (u, v, z)
-  glm::mat4 field_to_world{1.0f};                     // see scene/fibre_field.hpp
+  glm::mat4 field_to_world{1.0f};                     // see model/fibre_field.hpp
   float depth = 1.0f;                                 // h: the depth period
   // Visible copies in depth. 1 with wrap = false draws the strokes once, as they are (the
   // flat exemplar while it is being sketched).

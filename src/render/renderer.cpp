@@ -9,7 +9,7 @@
 #include <malloc.h>
 #endif
 
-#include "scene/camera.hpp"
+#include "model/camera.hpp"
 
 namespace bs {
 namespace {

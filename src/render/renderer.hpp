@@ -55,7 +55,7 @@
 #include "render/shape_pass.hpp"
 #include "sketch/brush_region.hpp"
 #include "sketch/stroke.hpp"
-#include "ui/draw_list.hpp"
+#include "draw/overlay_list.hpp"
 
 namespace bs {
 

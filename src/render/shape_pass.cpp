@@ -10,7 +10,7 @@
 #include <glm/matrix.hpp>
 #include <meshoptimizer.h>
 
-#include "scene/camera.hpp"
+#include "model/camera.hpp"
 #include "sketch/stroke_ribbon.hpp"
 
 namespace bs {

@@ -47,7 +47,7 @@
 // job.progress reports the fraction of clusters done.
 //
 // One call fills one skeleton plane; a container with several flat skeleton graphs (parts
-// painted from different viewpoints) gets one call per plane from scene/fill_service.hpp.
+// painted from different viewpoints) gets one call per plane from derive/fill_service.hpp.
 // SIMPLIFICATION: the value spacing of the level-1 extension is in value units, so it is
 // only as uniform as the field is linear across.
 #include <cstdint>
@@ -118,7 +118,7 @@ struct ContainerSettings {
   bool extend_values = true;
   std::function<void(const ContainerClone&)> on_clone;
   JobControl job;
-  // A further skeleton plane of the same container (scene/fill_service.hpp): the analysis
+  // A further skeleton plane of the same container (derive/fill_service.hpp): the analysis
   // made in the exemplar's own plane, used as it is. The elements then only serve as
   // templates (radius, depth about their plane, orientation, shape): they are neither
   // placed nor used as walk seeds, since they lie in another plane. Null: analyse here.

@@ -22,7 +22,7 @@
 #include "render/fibre_pass.hpp"
 #include "render/png_io.hpp"
 #include "render_fixture.hpp"
-#include "scene/camera.hpp"
+#include "model/camera.hpp"
 #include "synth/depth_lift.hpp"
 
 namespace bs {
@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 constexpr float kH = 20.0f;  // depth period of the test fields
 const glm::ivec2 kSize{320, 240};
 
-// The frame scene/fibre_field.hpp makes for a plane facing the default camera: u right,
+// The frame model/fibre_field.hpp makes for a plane facing the default camera: u right,
 // v down, depth away from the viewer (world -Z), the field's z = 0 at world z = origin_z.
 glm::mat4 facing_frame(float origin_z) {
   glm::mat4 m(1.0f);

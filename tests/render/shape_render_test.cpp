@@ -15,7 +15,7 @@
 #include "mesh/tri_mesh.hpp"
 #include "render/png_io.hpp"
 #include "render_fixture.hpp"
-#include "scene/camera.hpp"
+#include "model/camera.hpp"
 #include "sketch/brush_region.hpp"
 #include "sketch/stroke_ribbon.hpp"
 #include "ui/ui.hpp"

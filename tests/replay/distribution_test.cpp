@@ -15,9 +15,9 @@
 #include <glm/geometric.hpp>
 #include <tiny_gltf.h>
 
-#include "scene/camera.hpp"
-#include "scene/editor.hpp"
-#include "scene/gltf_import.hpp"
+#include "model/camera.hpp"
+#include "edit/editor.hpp"
+#include "io/gltf_import.hpp"
 #include "replay_util.hpp"
 
 namespace bs {

@@ -10,8 +10,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/camera.hpp"
-#include "scene/gltf_import.hpp"
+#include "model/camera.hpp"
+#include "io/gltf_import.hpp"
 #include "util/mesh_checks.hpp"
 #include "replay_util.hpp"
 

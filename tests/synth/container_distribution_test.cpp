@@ -82,7 +82,7 @@ TEST(ContainerDistribution, TubeIsFilledInsideWithoutInterpenetration) {
   EXPECT_GT(std::sqrt(zz / double(r.clones.size())), 0.03);
 }
 
-// A further skeleton plane (scene/fill_service.hpp): a given analysis is used as it is, the
+// A further skeleton plane (derive/fill_service.hpp): a given analysis is used as it is, the
 // elements only as templates - none placed again, none a walk seed - and the plane is
 // still filled from its own iso-lines.
 TEST(ContainerDistribution, AGivenAnalysisFillsAnotherPlaneFromTemplates) {

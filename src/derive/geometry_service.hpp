@@ -1,0 +1,127 @@
+#pragma once
+// Keeps the derived geometry of the document's shapes in step with their input: a Field
+// per shape (synchronous, so that placing the next region can ray cast against it on the
+// same step, deterministically) and a mesh per shape (polygonised off the UI thread on a
+// bs::JobPool, cancelled when a newer edit of the same shape supersedes it).
+//
+// sync(shapes): for each shape whose (id, revision) differs from what the service holds
+// (any change, backwards too: undo restores older revisions):
+//   - parts unchanged (a colour or category edit): nothing is rebuilt;
+//   - otherwise the field is rebuilt at once (build_shape_field, reusing the skeletons of
+//     unchanged parts) and a meshing job is submitted; the job of the previous revision
+//     of that shape, if still queued or running, is cancelled.
+// Shapes no longer listed drop their field, mesh and job. Shape order does not matter.
+//
+// Re-meshing no more than the edit requires: each shape has an IncrementalPolygonizer
+// (mesh/polygonizer.hpp). Fields add, so a part changes the field only inside the support
+// boxes of its own primitives; the dirty boxes of an edit are the primitive boxes of the
+// parts that differ between the old and the new input, matched by index (appended parts:
+// their new primitives; removed parts: their old ones; changed parts: both). Blocks
+// overlapping none of them are reused. The dirty boxes of every edit since the mesher's
+// cache was last brought up to date are passed on, so a cancelled job loses nothing.
+//
+// Lattice (cell size h) per shape, fixed while it stays adequate, since changing it
+// re-meshes everything: h_target = shape_cell_size(field, cells_per_min_radius,
+// max_cells_along_shape) (derive/shape_geometry.hpp): a thin tube gets ~2 *
+// cells_per_min_radius cells across, a lone needle tip does not set the lattice, and a
+// huge shape costs at most ~max_cells_along_shape cells along its longest axis (the
+// polygonizer's own 512-per-axis cap stays a backstop). The current h is
+// kept while h_target / 2 <= h <= 1.25 h_target (a new thinner part that needs a finer
+// lattice, or a grown shape that would waste 8x the cells, triggers a full re-mesh).
+//
+// collect(): swaps in meshes of the latest submitted revision that have finished (older
+// ones are dropped: a mesh always matches some complete revision of its shape); returns
+// true if any mesh changed. wait_idle(): blocks until every job of this service has
+// finished; the headless replay calls wait_idle() then collect() each step so meshes land
+// at the same step on every run. mesh_revision(id): a service-wide counter value stamped on
+// every mesh swapped in (0: no mesh yet), for renderer uploads.
+//
+// Threading: sync, collect, the accessors and the destructor are for one (UI) thread.
+// Pointers returned by field()/mesh()/shape_field() stay valid until the next sync() or
+// collect() respectively. The destructor cancels outstanding jobs and waits for them.
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "core/job_control.hpp"
+#include "core/job_pool.hpp"
+#include "implicit/field.hpp"
+#include "mesh/tri_mesh.hpp"
+#include "model/shape.hpp"
+#include "derive/shape_geometry.hpp"
+
+namespace bs {
+
+struct GeometryServiceSettings {
+  float cells_per_min_radius = kCellsPerRadius;  // per reference radius, see shape_cell_size
+  float max_cells_along_shape = 256.0f;
+  unsigned polygonizer_threads = 1;     // threads inside one meshing job
+  unsigned pool_threads = 1;            // only when the service owns its pool
+};
+
+class GeometryService {
+public:
+  // Uses `pool`, which must outlive the service.
+  explicit GeometryService(JobPool& pool, GeometryServiceSettings settings = {});
+  // Owns a pool of settings.pool_threads workers.
+  explicit GeometryService(GeometryServiceSettings settings = {});
+  ~GeometryService();
+  GeometryService(const GeometryService&) = delete;
+  GeometryService& operator=(const GeometryService&) = delete;
+
+  void sync(const std::vector<Shape>& shapes);
+  bool collect();
+  void wait_idle();
+
+  const Field* field(std::uint32_t id) const;
+  const ShapeField* shape_field(std::uint32_t id) const;
+  const TriMesh* mesh(std::uint32_t id) const;
+  std::uint64_t mesh_revision(std::uint32_t id) const;
+  // The cell size the shape is meshed with (0 when it has none).
+  float cell_size(std::uint32_t id) const;
+  // Blocks meshed by the shape's latest finished job (the rest were reused).
+  std::size_t last_meshed_blocks(std::uint32_t id) const;
+  std::vector<std::uint32_t> ids() const;  // ascending
+
+  // Fraction of the outstanding meshing work done, in [0, 1]; 1 when idle.
+  float progress() const;
+  bool busy() const;
+  // Meshing jobs that reached the polygonizer (superseded ones that were cancelled while
+  // queued never do): for tests and the bench.
+  std::uint64_t jobs_meshed() const;
+
+  // Shapes whose fields were rebuilt by the last sync() (ascending ids).
+  const std::vector<std::uint32_t>& last_rebuilt() const { return m_last_rebuilt; }
+
+private:
+  struct Mesher;    // per shape, shared with its jobs
+  struct Result;    // finished mesh slot, shared with its jobs
+  struct Counter;   // outstanding jobs of this service
+  struct Entry {
+    Shape input;
+    std::shared_ptr<const ShapeField> field;
+    std::shared_ptr<Mesher> mesher;
+    std::shared_ptr<Result> result;
+    JobControl job;
+    std::uint64_t generation = 0;  // of the latest submitted job
+    float cell_size = 0.0f;
+    TriMesh mesh;
+    std::uint64_t mesh_revision = 0;
+    std::size_t last_meshed_blocks = 0;
+  };
+
+  void submit(Entry& e, std::vector<AABB> dirty);
+
+  std::unique_ptr<JobPool> m_owned_pool;
+  JobPool* m_pool;
+  GeometryServiceSettings m_settings;
+  std::shared_ptr<Counter> m_counter;
+  std::map<std::uint32_t, Entry> m_entries;
+  std::uint64_t m_next_mesh_revision = 1;
+  std::vector<std::uint32_t> m_last_rebuilt;
+};
+
+}  // namespace bs

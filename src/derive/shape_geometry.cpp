@@ -1,0 +1,301 @@
+#include "derive/shape_geometry.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <system_error>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+namespace bs {
+
+namespace {
+
+bool same_vec(const glm::vec3& a, const glm::vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+// 10th percentile of the paint stamps' radii (0 when there is none).
+float thin_radius(const BrushRegion& region) {
+  std::vector<float> r;
+  r.reserve(region.stamps().size());
+  for (const BrushStamp& s : region.stamps())
+    if (!s.erase) r.push_back(s.radius);
+  if (r.empty()) return 0.0f;
+  const std::size_t k = r.size() / 10;
+  std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(k), r.end());
+  return r[k];
+}
+
+float median_radius(const BrushRegion& region) {
+  std::vector<float> r;
+  for (const BrushStamp& s : region.stamps())
+    if (!s.erase) r.push_back(s.radius);
+  if (r.empty()) return 0.0f;
+  const std::size_t k = r.size() / 2;
+  std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(k), r.end());
+  return r[k];
+}
+
+// The stamps (in painting order) that can cover points within `reach` of p: one pass over
+// the region per skeleton vertex, then every query near it scans only these.
+using StampList = std::vector<BrushStamp>;
+void stamps_near(const BrushRegion& region, glm::vec2 p, float reach, StampList& out) {
+  out.clear();
+  for (const BrushStamp& s : region.stamps()) {
+    const glm::vec2 d = s.center - p;
+    const float m = reach + s.radius;
+    if (d.x * d.x + d.y * d.y <= m * m) out.push_back(s);
+  }
+}
+
+// Last stamp covering q decides (brush_region.hpp); none: outside.
+bool inside_region(const StampList& st, glm::vec2 q) {
+  for (std::size_t i = st.size(); i-- > 0;) {
+    const glm::vec2 d = q - st[i].center;
+    if (d.x * d.x + d.y * d.y <= st[i].radius * st[i].radius) return !st[i].erase;
+  }
+  return false;
+}
+
+// Distance from p along unit dir to the region's boundary, searched up to `reach`
+// (nullopt when still inside there). p must be inside.
+std::optional<float> boundary_distance(const StampList& region, glm::vec2 p, glm::vec2 dir, float reach) {
+  float lo = 0.0f, hi = -1.0f;
+  for (int k = 1; k <= 12; ++k) {
+    const float s = reach * float(k) / 12.0f;
+    if (!inside_region(region, p + dir * s)) {
+      hi = s;
+      break;
+    }
+    lo = s;
+  }
+  if (hi < 0.0f) return std::nullopt;
+  for (int it = 0; it < 24; ++it) {
+    const float m = 0.5f * (lo + hi);
+    (inside_region(region, p + dir * m) ? lo : hi) = m;
+  }
+  return 0.5f * (lo + hi);
+}
+
+// See the header: centres interior branch vertices between the boundary crossings
+// perpendicular to their branch.
+void centre_branch_vertices(Skeleton2D& sk, const BrushRegion& region) {
+  const std::size_t n = sk.points.size();
+  std::vector<int> degree(n, 0);
+  std::vector<std::array<std::uint32_t, 2>> nb(n, {0, 0});
+  for (const auto& s : sk.segments) {
+    if (s[0] >= n || s[1] >= n || s[0] == s[1]) continue;
+    if (degree[s[0]] < 2) nb[s[0]][std::size_t(degree[s[0]])] = s[1];
+    if (degree[s[1]] < 2) nb[s[1]][std::size_t(degree[s[1]])] = s[0];
+    ++degree[s[0]];
+    ++degree[s[1]];
+  }
+  const std::vector<glm::vec2> before = sk.points;  // directions from unmoved neighbours
+  StampList local;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (degree[i] != 2) continue;
+    const glm::vec2 t = before[nb[i][1]] - before[nb[i][0]];
+    const float len = glm::length(t);
+    const float r = sk.radii[i];
+    if (!(len > 0.0f) || !(r > 0.0f) || !std::isfinite(r)) continue;
+    stamps_near(region, before[i], 2.0f * r, local);
+    if (!inside_region(local, before[i])) continue;
+    const glm::vec2 nrm(-t.y / len, t.x / len);
+    const auto a = boundary_distance(local, before[i], nrm, 2.0f * r);
+    const auto b = boundary_distance(local, before[i], -nrm, 2.0f * r);
+    if (!a || !b) continue;
+    const float width = 0.5f * (*a + *b);
+    // Not a band cross-section (near a junction, in a cap, across a neighbouring stroke):
+    // leave the vertex as the skeleton made it.
+    if (std::abs(width - r) > kCentreMaxRadiusChange * r) continue;
+    sk.points[i] = before[i] + nrm * (0.5f * (*a - *b));
+    sk.radii[i] = width;
+  }
+}
+
+}  // namespace
+
+bool same_part(const ShapePart& a, const ShapePart& b) {
+  if (!same_vec(a.frame.origin, b.frame.origin) || !same_vec(a.frame.x_axis, b.frame.x_axis) ||
+      !same_vec(a.frame.y_axis, b.frame.y_axis))
+    return false;
+  const auto& sa = a.region.stamps();
+  const auto& sb = b.region.stamps();
+  if (sa.size() != sb.size()) return false;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (sa[i].center.x != sb[i].center.x || sa[i].center.y != sb[i].center.y ||
+        sa[i].radius != sb[i].radius || sa[i].erase != sb[i].erase)
+      return false;
+  return true;
+}
+
+float shape_cell_size(const Field& field, float cells_per_radius, float max_cells_along) {
+  if (!field.has_positive()) return 0.0f;
+  std::vector<std::pair<double, double>> rw;  // (radius, weight)
+  double total = 0.0;
+  for (const Primitive& p : field.primitives()) {
+    // Weak primitives (the free-end cap points, weight < 1) are no features of their own.
+    if (p.weight < 1.0) continue;
+    const double w = p.kind == Primitive::Kind::segment ? p.length : 2.0 * p.ra;
+    rw.emplace_back(p.min_radius(), w);
+    total += w;
+  }
+  if (rw.empty()) return 0.0f;
+  std::sort(rw.begin(), rw.end());
+  double r_ref = rw.front().first, acc = 0.0;
+  for (const auto& [r, w] : rw) {
+    acc += w;
+    r_ref = r;
+    if (acc >= 0.1 * total) break;
+  }
+  const glm::vec3 ext = field.bounds().size();
+  const float longest = std::max({ext.x, ext.y, ext.z});
+  const float cpr = cells_per_radius > 0.0f && std::isfinite(cells_per_radius) ? cells_per_radius : kCellsPerRadius;
+  const float along = max_cells_along > 0.0f && std::isfinite(max_cells_along) ? max_cells_along : 256.0f;
+  return std::max(float(r_ref) / cpr, longest / along);
+}
+
+RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const JobControl& control) {
+  RegionToSkeletonSettings s;
+  s.control = control;
+  s.raster.target_cells_across = kTargetCellsAcross;
+  // region_raster applies cell <= median / min_cells_per_radius; ask for the thin end.
+  const float thin = thin_radius(region), med = median_radius(region);
+  s.raster.min_cells_per_radius = kCellsPerThinRadius;
+  if (thin > 0.0f && med > thin && std::isfinite(med / thin))
+    s.raster.min_cells_per_radius = kCellsPerThinRadius * (med / thin);
+  return s;
+}
+
+namespace {
+
+// The skeletons of the parts that cannot reuse `previous`'s, two parts at a time: the
+// calling thread takes the even ones of the list, a second thread the odd ones. Each part
+// is independent (region_to_skeleton keeps its buffers per thread), so the result does not
+// depend on the thread timing. false when cancelled.
+bool skeletonise_parts(const Shape& shape, const JobControl& control, const ShapeField* previous,
+                       std::vector<std::optional<Skeleton2D>>& out) {
+  out.assign(shape.parts.size(), std::nullopt);
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < shape.parts.size(); ++i)
+    if (!(previous && i < previous->parts.size() && same_part(previous->parts[i].source, shape.parts[i])))
+      todo.push_back(i);
+  std::vector<char> failed(todo.size(), 0);
+  // The helper thread reports no progress, so the callback never runs concurrently.
+  JobControl quiet = control;
+  quiet.progress = {};
+  auto work = [&](std::size_t first) {
+    const JobControl& ctl = first == 0 ? control : quiet;
+    for (std::size_t k = first; k < todo.size(); k += 2) {
+      const ShapePart& part = shape.parts[todo[k]];
+      if (ctl.cancelled()) {
+        failed[k] = 1;
+        return;
+      }
+      auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, ctl));
+      if (!skel) {
+        failed[k] = 1;
+        return;
+      }
+      centre_branch_vertices(*skel, part.region);
+      out[todo[k]] = std::move(*skel);
+    }
+  };
+  std::exception_ptr error;
+  std::thread helper;
+  if (todo.size() >= 2) {
+    try {
+      helper = std::thread([&] {
+        try {
+          work(1);
+        } catch (...) {
+          error = std::current_exception();
+        }
+      });
+    } catch (const std::system_error&) {
+      // No thread to be had: the calling thread does the odd parts too (below).
+    }
+  }
+  const bool threaded = helper.joinable();
+  try {
+    if (threaded) {
+      work(0);
+    } else {
+      work(0);
+      work(1);
+    }
+  } catch (...) {
+    if (threaded) helper.join();
+    throw;
+  }
+  if (threaded) helper.join();
+  if (error) std::rethrow_exception(error);
+  for (char f : failed)
+    if (f) return false;
+  return true;
+}
+
+}  // namespace
+
+std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
+                                            const ShapeField* previous) {
+  ShapeField out;
+  out.parts.reserve(shape.parts.size());
+  std::vector<glm::vec3> points;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+  std::vector<std::optional<Skeleton2D>> skeletons;
+  if (!skeletonise_parts(shape, control, previous, skeletons)) return std::nullopt;
+  for (std::size_t i = 0; i < shape.parts.size(); ++i) {
+    if (control.cancelled()) return std::nullopt;
+    const ShapePart& part = shape.parts[i];
+    PartGeometry g;
+    g.source = part;
+    if (skeletons[i]) {
+      g.skeleton = std::move(*skeletons[i]);
+    } else {
+      g.skeleton = previous->parts[i].skeleton;
+    }
+    const Skeleton2D& sk = g.skeleton;
+    g.points.resize(sk.points.size());
+    for (std::size_t p = 0; p < sk.points.size(); ++p) g.points[p] = part.frame.to_world(sk.points[p]);
+    segments.clear();
+    for (const auto& s : sk.segments) segments.emplace_back(s[0], s[1]);
+    g.first_primitive = std::uint32_t(out.field.primitives().size());
+    if (!sk.empty()) {
+      // Free-end caps (see the header): an extension segment and a weak point primitive.
+      std::vector<glm::vec3> pts = g.points, cap_points;
+      std::vector<float> radii = sk.radii, cap_radii;
+      std::vector<int> degree(sk.points.size(), 0);
+      std::vector<std::uint32_t> other(sk.points.size(), 0);
+      for (const auto& s : sk.segments) {
+        if (s[0] >= sk.points.size() || s[1] >= sk.points.size() || s[0] == s[1]) continue;
+        ++degree[s[0]];
+        ++degree[s[1]];
+        other[s[0]] = s[1];
+        other[s[1]] = s[0];
+      }
+      for (std::size_t p = 0; p < sk.points.size(); ++p) {
+        if (degree[p] != 1) continue;
+        const glm::vec2 d = sk.points[p] - sk.points[other[p]];
+        const float len = glm::length(d), r = sk.radii[p];
+        if (!(len > 0.0f) || !std::isfinite(len) || !(r > 0.0f)) continue;
+        const glm::vec2 dir = d / len;
+        pts.push_back(part.frame.to_world(sk.points[p] + dir * (kCapExtension * r)));
+        radii.push_back(r);
+        segments.emplace_back(std::uint32_t(p), std::uint32_t(pts.size() - 1));
+        cap_points.push_back(part.frame.to_world(sk.points[p] + dir * (kCapPointOffset * r)));
+        cap_radii.push_back(kCapPointRadius * r);
+      }
+      out.field.add_skeleton(pts, radii, segments);
+      if (!cap_points.empty()) out.field.add_skeleton(cap_points, cap_radii, {}, kCapPointWeight);
+    }
+    g.primitive_count = std::uint32_t(out.field.primitives().size()) - g.first_primitive;
+    for (std::uint32_t k = 0; k < g.primitive_count; ++k)
+      g.bounds.grow(out.field.primitives()[g.first_primitive + k].box);
+    out.parts.push_back(std::move(g));
+  }
+  return out;
+}
+
+}  // namespace bs

@@ -1,0 +1,123 @@
+#pragma once
+// A shape's implicit field from its painted parts (paper §4): each part's region becomes a
+// flat skeleton with radii (sketch/region_to_skeleton.hpp) in its own plane, is put into
+// 3D through the part's PlaneFrame, and adds its SCALIS primitives to the shape's Field;
+// all parts sum into one field, so parts painted from different viewpoints blend.
+//
+// Skeleton settings fitted to the part (all rules are in cells, so independent of the
+// world unit and of the region's size on screen):
+//   - raster: kTargetCellsAcross cells along the smaller extent of the region's bounds,
+//     and at least kCellsPerThinRadius cells per radius of the THIN end of the painted
+//     stamps (their 10th percentile radius, not the median region_raster uses by itself),
+//     so a thin branch beside a thick trunk is resolved as finely as a lone thin stroke;
+//     region_raster's cell and side caps (512^2 cells) bound the cost of huge regions;
+//   - everything else at region_to_skeleton's defaults (exact radii from the stamps, spur
+//     pruning at 0.8 of the junction radius, simplification in cells).
+// Axis centring (after region_to_skeleton). The skeleton's vertices sit on raster cell
+// centres, up to ~0.6 cell off the true axis (7% of r at 8 cells per radius), and
+// region_to_skeleton refines radii and free ends but not interior positions; a tube then
+// bulges on one side by that much (measured: up to 6% on diagonal bands). So every vertex
+// of degree 2 is moved to the midpoint of the two boundary crossings along the
+// perpendicular to its branch (chord of its two neighbours), found by bisection against
+// the painted stamps themselves (last stamp wins), and takes half their distance as its
+// radius - unless that half-width differs from its radius by more than
+// kCentreMaxRadiusChange (not a band cross-section: near a junction, in a cap), when it
+// stays as it was. Junctions and free ends are left to region_to_skeleton.
+//
+// Placement in 3D: point p (plane coords) -> frame.to_world(p); radii unchanged (the plane
+// coordinates are world units). Segments become segment primitives; a point used by no
+// segment becomes a point primitive (a sphere: a painted dot or round blob).
+//
+// Free-end caps. A SCALIS segment is normalised for an infinite one: at a free end the
+// field integrates only half a kernel, and the iso-surface of a constant-radius segment
+// crosses its axis 0.455 r INSIDE the end (computed from scalis_kernel.hpp; measured with
+// the Field), 1.455 r short of the painted tip (region_to_skeleton puts the end where the
+// maximal disc touches the cap, so the tip is end + r), and a short isolated segment
+// (length ~ r, a short dab) gives no surface at all. So each free end (skeleton point of
+// degree 1) gets, along the direction of its segment, an extension segment of length
+// kCapExtension r at constant radius r, plus a point primitive of radius kCapPointRadius r
+// and weight kCapPointWeight at kCapPointOffset r beyond the end. The four constants were
+// fitted (grid search against the field) so that the surface follows the painted
+// capsule - radius r up to the end, a semicircle of radius r beyond it - for a long band
+// and for isolated segments of length 0.6 r to 4 r: largest radial deviation 7% of r (at
+// the cap; the tube away from the end is untouched). They scale with r, so the caps stay
+// scale-invariant. The skeleton kept in PartGeometry is the region's, without the caps.
+//
+// Reuse: with `previous` (the ShapeField built for an earlier revision of the same shape),
+// a part whose input (frame and stamps) is unchanged, bit for bit, at the same index
+// keeps its skeleton instead of re-skeletonising it. The result is identical either way.
+//
+// Threads: when two or more parts need a skeleton, a second thread skeletonises every
+// other one (parts are independent; the result is the same as on one thread). Only the
+// calling thread reports progress.
+//
+// Outputs: ShapeField.field (all parts), and per part its skeleton (plane coordinates and
+// world points), its primitive range in field.primitives() (add order: part by part) and
+// the union of its primitives' support boxes. A part whose region is empty, fully erased
+// or degenerate yields an empty skeleton and no primitive (count 0, empty bounds).
+// std::nullopt when `control` is cancelled (checked between parts and inside the
+// skeletonisation).
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/job_control.hpp"
+#include "implicit/aabb.hpp"
+#include "implicit/field.hpp"
+#include "model/shape.hpp"
+#include "sketch/region_to_skeleton.hpp"
+#include "sketch/skeleton_2d.hpp"
+
+namespace bs {
+
+struct PartGeometry {
+  ShapePart source;               // the input it was built from (for reuse)
+  Skeleton2D skeleton;            // plane coordinates (world units)
+  std::vector<glm::vec3> points;  // skeleton.points in world space
+  std::uint32_t first_primitive = 0;
+  std::uint32_t primitive_count = 0;
+  AABB bounds;  // union of this part's primitive support boxes
+};
+
+struct ShapeField {
+  Field field;
+  std::vector<PartGeometry> parts;  // one per Shape::parts entry, same order
+};
+
+inline constexpr int kTargetCellsAcross = 96;
+inline constexpr float kCentreMaxRadiusChange = 0.2f;
+inline constexpr float kCellsPerRadius = 2.8f;
+inline constexpr float kCapExtension = 0.5f;
+inline constexpr float kCapPointOffset = 0.5f;
+inline constexpr float kCapPointRadius = 0.85f;
+inline constexpr float kCapPointWeight = 0.4f;
+inline constexpr float kCellsPerThinRadius = 8.0f;
+
+// The settings build_shape_field uses for one part (exposed for tools and tests).
+RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const JobControl& control);
+
+bool same_part(const ShapePart& a, const ShapePart& b);
+
+// The polygonizer lattice spacing for a shape's field:
+//   h = max(r_ref / cells_per_radius, longest extent of the field's bounds / max_cells_along)
+// where r_ref is the length-weighted 10th percentile of the radii of the full-weight
+// primitives (a segment weighs its length, at its smaller radius; a point its diameter;
+// the weak free-end cap points are left out). Not the
+// minimum: a painted stroke often ends in a tip a fraction of its radius wide (pressure
+// lifting, the raster's last cells), and that one tip would otherwise set the lattice for
+// the whole shape (5x the triangles for a vessel); the tip is still meshed, closed and
+// manifold, only more coarsely. kCellsPerRadius = 2.8 rather than 3: with an integer
+// ratio, a tube painted along a lattice line (any horizontal stroke in the default view:
+// plane z = 0, axis y = const) has its surface through lattice corners, which the marching
+// tetrahedra turn into slivers with unreliable face normals (measured: 60+ degrees off).
+// 0 for a field with no positive primitive.
+float shape_cell_size(const Field& field, float cells_per_radius = kCellsPerRadius,
+                      float max_cells_along = 256.0f);
+
+std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
+                                            const ShapeField* previous = nullptr);
+
+}  // namespace bs

@@ -1,0 +1,115 @@
+#include "edit/shape_placement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "mesh/ray_cast.hpp"
+
+namespace bs {
+
+namespace {
+
+float median(std::vector<float> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (n == 0) return 0.0f;
+  return n % 2 == 1 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+Placement place_region(const BrushRegion& view_region, float aspect, const Camera& cam_in,
+                       std::span<const PlacementTarget> shapes, const PlacementSettings& settings) {
+  Camera cam = cam_in;
+  if (std::isfinite(aspect) && aspect > 0.0f) cam.aspect = aspect;
+  const float a = cam.aspect;
+  auto view_pos = [a](glm::vec2 uv) { return glm::vec2(uv.x / a, uv.y); };
+
+  const glm::vec3 eye = cam.eye(), fwd = cam.forward();
+  Placement out;
+
+  // 1. Samples: paint stamps, evenly by index.
+  std::vector<std::size_t> paint;
+  const auto& stamps = view_region.stamps();
+  for (std::size_t i = 0; i < stamps.size(); ++i)
+    if (!stamps[i].erase) paint.push_back(i);
+  const std::size_t m = std::min(paint.size(), std::max<std::size_t>(1, settings.max_samples));
+  out.samples = paint.empty() ? 0 : m;
+
+  // 2. Nearest hit per sample.
+  struct Tally {
+    std::size_t count = 0;
+    std::vector<float> depths;
+  };
+  std::vector<Tally> tally(shapes.size());
+  for (std::size_t k = 0; k < out.samples; ++k) {
+    const std::size_t idx = paint[k * paint.size() / m];
+    const Ray ray = cam.ray_through(view_pos(stamps[idx].center));
+    float best_t = std::numeric_limits<float>::infinity();
+    std::size_t best = shapes.size();
+    glm::vec3 best_point{0.0f};
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      const Field* f = shapes[s].field;
+      if (!f || !f->has_positive()) continue;
+      const auto hit = ray_cast(*f, ray);
+      // Equal distances (coincident surfaces) go to the smaller id, whatever the order.
+      if (hit && std::isfinite(hit->t) &&
+          (hit->t < best_t || (hit->t == best_t && best < shapes.size() && shapes[s].shape_id < shapes[best].shape_id))) {
+        best_t = hit->t;
+        best = s;
+        best_point = hit->point;
+      }
+    }
+    if (best < shapes.size()) {
+      tally[best].count++;
+      tally[best].depths.push_back(glm::dot(best_point - eye, fwd));
+    }
+  }
+
+  // 3. The winner.
+  std::size_t win = shapes.size();
+  float win_depth = 0.0f;
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    if (tally[s].count == 0) continue;
+    const float d = median(tally[s].depths);
+    const bool better = win == shapes.size() || tally[s].count > tally[win].count ||
+                        (tally[s].count == tally[win].count &&
+                         (d < win_depth || (d == win_depth && shapes[s].shape_id < shapes[win].shape_id)));
+    if (better) {
+      win = s;
+      win_depth = d;
+    }
+  }
+  float depth = cam.distance;
+  if (win < shapes.size() && out.samples > 0 &&
+      float(tally[win].count) >= settings.min_hit_fraction * float(out.samples) && win_depth > 0.0f) {
+    out.extend_shape_id = shapes[win].shape_id;
+    out.hits = tally[win].count;
+    depth = win_depth;
+  }
+  out.depth = depth;
+
+  // 4. Plane and stamps.
+  PlaneFrame& frame = out.part.frame;
+  frame.origin = eye + fwd * depth;
+  frame.x_axis = cam.right();
+  frame.y_axis = -cam.up();
+  const float scale = cam.world_per_view_height(depth);
+  for (const BrushStamp& s : stamps) {
+    const Ray ray = cam.ray_through(view_pos(s.center));
+    const float denom = glm::dot(ray.direction, fwd);
+    // Rays through the view always point forward (denom >= cos of the half diagonal
+    // field of view); anything else is a degenerate camera, and the stamp is dropped.
+    if (!(denom > 1e-6f)) continue;
+    const glm::vec3 p = ray.origin + ray.direction * (depth / denom);
+    const glm::vec3 d = p - frame.origin;
+    out.part.region.add_stamp({{glm::dot(d, frame.x_axis), glm::dot(d, frame.y_axis)}, s.radius * scale, s.erase});
+  }
+  return out;
+}
+
+}  // namespace bs

@@ -1,0 +1,52 @@
+#pragma once
+// The scene file: the document (model/document.hpp) saved as JSON and read back. Only user
+// input is written (ink, painted regions, imported asset paths, fibre exemplars, container
+// fills, id counters); meshes, synthesized strokes and clones are derived and rebuilt
+// after loading. The format, its limits and its error messages are documented in
+// docs/scene-format.md.
+//
+// Guarantees:
+// - load_document(save_document(doc)) == doc member by member: floats are written in
+//   their shortest exact spelling (input/number_text.hpp), so they read back bit for bit.
+// - save is atomic (input/trace.hpp save_text_atomic): the target holds the old file or
+//   the whole new one. A document that would not load back is not saved (the check runs
+//   the loader on the text before writing), so a saved scene always opens.
+// - load is strict and never trusts sizes: the first problem is reported as
+//   "file: place: reason" (place like shapes[2].parts[0].region.stamps[17].radius), and
+//   a hostile file is refused by the caps below while it is read, before its arrays are
+//   held in memory (the reader streams; only one small item is ever a JSON tree).
+#include <cstddef>
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "model/document.hpp"
+
+namespace bs {
+
+inline constexpr std::string_view kSceneFormatName = "bio-sketch-scene";
+inline constexpr int kSceneFormatVersion = 1;
+// Refused before reading (a 256 MiB scene is ~4 million brush stamps: far past any sketch).
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t(256) << 20;
+// Ink samples + brush stamps + exemplar points + fill elements + strokes, shapes, parts,
+// fibre fields and fills, all together.
+inline constexpr std::size_t kMaxSceneItems = 5'000'000;
+// JSON values inside one item outside its streamed arrays (a stamp has 4, a shape ~20);
+// more means the file is not a scene, and refusing keeps one item's tree small.
+inline constexpr std::size_t kMaxSceneValuesPerItem = 1024;
+// Longest asset path accepted (PATH_MAX on Linux).
+inline constexpr std::size_t kMaxSceneAssetPathBytes = 4096;
+// |length - 1| and |x_axis . y_axis| allowed for a plane's axes.
+inline constexpr float kScenePlaneAxisTolerance = 1e-3f;
+
+std::expected<void, std::string> save_document(const std::filesystem::path& path, const Document& doc);
+std::expected<Document, std::string> load_document(const std::filesystem::path& path);
+
+// The text forms behind the two, for callers that already hold the text (tests, undo
+// snapshots). Messages start with `file_label` ("scene" when empty).
+std::string serialize_document(const Document& doc);
+std::expected<Document, std::string> parse_document(std::string_view text, std::string_view file_label);
+
+}  // namespace bs

@@ -1,0 +1,13 @@
+# Shapes: region -> field -> mesh end to end, the geometry service.
+add_executable(test_shapes
+  shape_modelling_test.cpp
+  shape_timing_test.cpp
+  geometry_service_test.cpp
+)
+target_link_libraries(test_shapes PRIVATE bs_derive bs_edit bs_test_util GTest::gtest_main)
+gtest_discover_tests(test_shapes DISCOVERY_TIMEOUT 60)
+
+# Container fillings: a painted vessel filled with clones of painted cells.
+add_executable(test_fill fill_service_test.cpp)
+target_link_libraries(test_fill PRIVATE bs_derive bs_edit bs_test_util GTest::gtest_main)
+gtest_discover_tests(test_fill DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,249 @@
+#include <chrono>
+#include <future>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "mesh/polygonizer.hpp"
+#include "derive/geometry_service.hpp"
+#include "util/shape_test_helpers.hpp"
+#include "util/mesh_checks.hpp"
+
+namespace bs {
+namespace {
+
+// A part in the default plane (z = 0): a band from a to b of radius r (world units).
+ShapePart band(glm::vec2 a, glm::vec2 b, float r, glm::vec3 origin = glm::vec3(0.0f)) {
+  ShapePart p;
+  p.frame.origin = origin;
+  const std::vector<glm::vec2> pts{a, b};
+  p.region.add_stroke(pts, {}, r, 0.0f);
+  return p;
+}
+
+Shape shape_with(std::uint32_t id, std::vector<ShapePart> parts, std::uint64_t revision = 1) {
+  Shape s;
+  s.id = id;
+  s.parts = std::move(parts);
+  s.revision = revision;
+  return s;
+}
+
+void expect_same_mesh(const TriMesh& a, const TriMesh& b) {
+  ASSERT_EQ(a.positions.size(), b.positions.size());
+  ASSERT_EQ(a.indices.size(), b.indices.size());
+  EXPECT_TRUE(a.positions == b.positions);
+  EXPECT_TRUE(a.normals == b.normals);
+  EXPECT_TRUE(a.indices == b.indices);
+}
+
+TriMesh full_mesh(const Field& f, float cell) {
+  PolygonizeSettings ps;
+  ps.cell_size = cell;
+  return *polygonize(f, ps);
+}
+
+TEST(GeometryService, FieldIsSynchronousMeshArrivesAfterWaitAndCollect) {
+  GeometryService geo;
+  const std::vector<Shape> doc{shape_with(4, {band({-10, 0}, {10, 0}, 2.0f)})};
+  geo.sync(doc);
+  ASSERT_NE(geo.field(4), nullptr);  // at once, for the next placement
+  EXPECT_TRUE(geo.field(4)->has_positive());
+  EXPECT_EQ(geo.last_rebuilt(), std::vector<std::uint32_t>{4});
+  geo.wait_idle();
+  EXPECT_FALSE(geo.busy());
+  EXPECT_FLOAT_EQ(geo.progress(), 1.0f);
+  EXPECT_EQ(geo.mesh(4), nullptr);  // not swapped in before collect()
+  EXPECT_TRUE(geo.collect());
+  ASSERT_NE(geo.mesh(4), nullptr);
+  const TriMesh& m = *geo.mesh(4);
+  EXPECT_TRUE(test::closed_manifold(m));
+  EXPECT_EQ(test::component_count(m), 1u);
+  EXPECT_GT(geo.mesh_revision(4), 0u);
+  EXPECT_FALSE(geo.collect());  // nothing new
+  // The lattice rule: the band's radius / 2.8 (here the extent bound is looser).
+  EXPECT_NEAR(geo.cell_size(4), 2.0f / kCellsPerRadius, 0.02f);
+  EXPECT_EQ(geo.cell_size(4), shape_cell_size(*geo.field(4)));
+  expect_same_mesh(m, full_mesh(*geo.field(4), geo.cell_size(4)));
+  EXPECT_EQ(geo.field(99), nullptr);
+  EXPECT_EQ(geo.mesh(99), nullptr);
+  EXPECT_EQ(geo.mesh_revision(99), 0u);
+}
+
+TEST(GeometryService, NewerRevisionCancelsTheStaleJob) {
+  JobPool pool(1);
+  GeometryService geo(pool);
+  // Hold the only worker so both revisions queue up behind it.
+  std::promise<void> release;
+  std::shared_future<void> gate = release.get_future().share();
+  pool.submit([gate] { gate.wait(); });
+  Shape s = shape_with(1, {band({-10, 0}, {10, 0}, 2.0f)});
+  geo.sync({s});
+  s.parts.push_back(band({0, 0}, {0, 12}, 1.0f));
+  s.revision = 2;
+  geo.sync({s});
+  EXPECT_TRUE(geo.busy());
+  EXPECT_LT(geo.progress(), 1.0f);
+  release.set_value();
+  geo.wait_idle();
+  EXPECT_EQ(geo.jobs_meshed(), 1u);  // revision 1 never reached the polygonizer
+  EXPECT_TRUE(geo.collect());
+  ASSERT_NE(geo.mesh(1), nullptr);
+  expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), geo.cell_size(1)));
+  EXPECT_EQ(geo.field(1)->primitives().size(), geo.shape_field(1)->parts[0].primitive_count +
+                                                    geo.shape_field(1)->parts[1].primitive_count);
+  const std::uint64_t rev = geo.mesh_revision(1);
+  EXPECT_FALSE(geo.collect());
+  EXPECT_EQ(geo.mesh_revision(1), rev);
+}
+
+TEST(GeometryService, AddedPartReMeshesOnlyItsOwnSupport) {
+  GeometryService geo;
+  Shape s = shape_with(1, {band({-40, 0}, {40, 0}, 2.0f)});
+  geo.sync({s});
+  geo.wait_idle();
+  geo.collect();
+  const float cell = geo.cell_size(1);
+  const std::size_t first_blocks = geo.last_meshed_blocks(1);
+  ASSERT_GT(first_blocks, 0u);
+  // A small bump near one end: its support is a small part of the shape.
+  s.parts.push_back(band({35, 0}, {35, 5}, 2.0f));
+  s.revision = 2;
+  geo.sync({s});
+  geo.wait_idle();
+  EXPECT_TRUE(geo.collect());
+  EXPECT_EQ(geo.cell_size(1), cell);  // same lattice
+  EXPECT_GT(geo.last_meshed_blocks(1), 0u);
+  EXPECT_LT(geo.last_meshed_blocks(1), first_blocks / 3);
+  // And the result is what a full re-mesh gives, bit for bit.
+  expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), cell));
+  EXPECT_TRUE(test::closed_manifold(*geo.mesh(1)));
+  EXPECT_EQ(test::component_count(*geo.mesh(1)), 1u);
+  // Undo (the older revision again): the part's old support is re-meshed, result exact.
+  s.parts.pop_back();
+  s.revision = 1;
+  geo.sync({s});
+  geo.wait_idle();
+  EXPECT_TRUE(geo.collect());
+  expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), cell));
+}
+
+TEST(GeometryService, ThinnerPartChangesTheLattice) {
+  GeometryService geo;
+  Shape s = shape_with(1, {band({-10, 0}, {10, 0}, 3.0f)});
+  geo.sync({s});
+  const float coarse = geo.cell_size(1);
+  s.parts.push_back(band({0, 0}, {0, 10}, 0.6f));
+  s.revision = 2;
+  geo.sync({s});
+  geo.wait_idle();
+  geo.collect();
+  EXPECT_LT(geo.cell_size(1), 0.5f * coarse);
+  EXPECT_NEAR(geo.cell_size(1), 0.6f / kCellsPerRadius, 0.01f);
+  expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), geo.cell_size(1)));
+}
+
+TEST(GeometryService, ColourOnlyEditRebuildsNothing) {
+  GeometryService geo;
+  Shape s = shape_with(1, {band({-10, 0}, {10, 0}, 2.0f)});
+  geo.sync({s});
+  geo.wait_idle();
+  geo.collect();
+  const std::uint64_t rev = geo.mesh_revision(1);
+  const Field* f = geo.field(1);
+  s.color = glm::vec4(0.1f, 0.2f, 0.3f, 1.0f);
+  s.category = ShapeCategory::red_cell;
+  s.revision = 2;
+  geo.sync({s});
+  EXPECT_TRUE(geo.last_rebuilt().empty());
+  EXPECT_EQ(geo.field(1), f);
+  geo.wait_idle();
+  EXPECT_FALSE(geo.collect());
+  EXPECT_EQ(geo.mesh_revision(1), rev);
+  EXPECT_EQ(geo.jobs_meshed(), 1u);
+}
+
+TEST(GeometryService, RemovedShapeDropsItsGeometry) {
+  GeometryService geo;
+  const Shape a = shape_with(1, {band({-10, 0}, {10, 0}, 2.0f)});
+  const Shape b = shape_with(2, {band({-10, 20}, {10, 20}, 2.0f)});
+  geo.sync({a, b});
+  geo.wait_idle();
+  geo.collect();
+  ASSERT_NE(geo.mesh(1), nullptr);
+  ASSERT_NE(geo.mesh(2), nullptr);
+  geo.sync({b});
+  EXPECT_EQ(geo.field(1), nullptr);
+  EXPECT_EQ(geo.mesh(1), nullptr);
+  EXPECT_EQ(geo.shape_field(1), nullptr);
+  EXPECT_EQ(geo.mesh_revision(1), 0u);
+  EXPECT_EQ(geo.ids(), std::vector<std::uint32_t>{2});
+  ASSERT_NE(geo.mesh(2), nullptr);
+  // Removing a shape whose job is still queued is safe, and its result never lands.
+  JobPool pool(1);
+  GeometryService g2(pool);
+  std::promise<void> release;
+  std::shared_future<void> gate = release.get_future().share();
+  pool.submit([gate] { gate.wait(); });
+  g2.sync({a});
+  g2.sync({});
+  release.set_value();
+  g2.wait_idle();
+  EXPECT_FALSE(g2.collect());
+  EXPECT_EQ(g2.mesh(1), nullptr);
+  EXPECT_TRUE(g2.ids().empty());
+  // Destroying a service with a job in flight is safe too.
+  {
+    GeometryService g3;
+    g3.sync({a, b});
+  }
+}
+
+TEST(GeometryService, WaitIdleMakesRunsIdentical) {
+  auto run = [] {
+    GeometryService geo(GeometryServiceSettings{kCellsPerRadius, 256.0f, 2, 1});
+    std::vector<TriMesh> out;
+    std::vector<Shape> doc{shape_with(1, {band({-20, 0}, {20, 0}, 2.5f)}),
+                           shape_with(2, {band({-5, 15}, {5, 18}, 1.5f)})};
+    for (int step = 0; step < 4; ++step) {
+      // Each step edits shape 1 (appended parts from other viewpoints) and syncs.
+      ShapePart p = band({0, 0}, {0, 8.0f + float(step)}, 1.2f, glm::vec3(-15.0f + 10.0f * float(step), 0, 0));
+      p.frame.x_axis = glm::vec3(0, 0, 1);  // a plane seen from the side
+      p.frame.y_axis = glm::vec3(0, -1, 0);
+      doc[0].parts.push_back(p);
+      doc[0].revision++;
+      geo.sync(doc);
+      geo.wait_idle();
+      geo.collect();
+      out.push_back(*geo.mesh(1));
+      out.push_back(*geo.mesh(2));
+    }
+    return out;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) expect_same_mesh(a[i], b[i]);
+  EXPECT_TRUE(test::closed_manifold(a[a.size() - 2]));
+  EXPECT_EQ(test::component_count(a[a.size() - 2]), 1u);
+}
+
+TEST(GeometryService, EmptyAndDuplicateInputIsHandled) {
+  GeometryService geo;
+  // A shape with no parts, and one whose only part is fully erased.
+  Shape empty = shape_with(1, {});
+  ShapePart erased = band({-5, 0}, {5, 0}, 1.0f);
+  erased.region.add_stamp({{0, 0}, 50.0f, true});
+  Shape gone = shape_with(2, {erased});
+  geo.sync({empty, gone, gone});  // a duplicate id is ignored
+  geo.wait_idle();
+  geo.collect();
+  ASSERT_NE(geo.field(1), nullptr);
+  EXPECT_TRUE(geo.field(1)->empty());
+  ASSERT_NE(geo.mesh(2), nullptr);
+  EXPECT_TRUE(geo.mesh(2)->empty());
+  EXPECT_EQ(geo.ids(), (std::vector<std::uint32_t>{1, 2}));
+}
+
+}  // namespace
+}  // namespace bs
