@@ -36,14 +36,21 @@ constexpr double kTickSteps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30, 60, 120, 30
 
 }  // namespace
 
-Ui::Ui() : m_layout(builtin_layout()), m_theme(builtin_theme()), m_icons(builtin_icons()) { relayout(); }
+Ui::Ui(const ToolTable& tools, const ActionRegistry& actions)
+    : m_tools(&tools),
+      m_actions(&actions),
+      m_layout(&tools == &builtin_tools() ? builtin_layout() : builtin_layout(tools, actions)),
+      m_theme(builtin_theme()),
+      m_icons(builtin_icons()) {
+  relayout();
+}
 
 std::expected<void, std::string> Ui::load(const std::string& layout_path, const std::string& theme_path) {
   auto layout_text = read_file(layout_path);
   if (!layout_text) return std::unexpected(layout_text.error());
   auto theme_text = read_file(theme_path);
   if (!theme_text) return std::unexpected(theme_text.error());
-  auto layout = parse_layout(*layout_text, layout_path);
+  auto layout = parse_layout(*layout_text, layout_path, *m_tools, *m_actions);
   if (!layout) return std::unexpected(layout.error());
   auto theme = parse_theme(*theme_text, theme_path);
   if (!theme) return std::unexpected(theme.error());

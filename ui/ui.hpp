@@ -25,6 +25,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "edit/action_vocabulary.hpp"
+#include "edit/tool_table.hpp"
 #include "input/pointer_event.hpp"
 #include "draw/overlay_list.hpp"
 #include "ui/ui_spec.hpp"
@@ -58,7 +60,9 @@ struct ButtonView {
 
 class Ui {
 public:
-  Ui();  // built-in layout, theme and icons
+  // The built-in layout (its tools group made from `tools`), theme and icons; buttons are
+  // checked against `actions`. Both must outlive the Ui.
+  explicit Ui(const ToolTable& tools = builtin_tools(), const ActionRegistry& actions = builtin_actions());
 
   // Replaces the layout and theme by these files (icons stay built in). On failure
   // nothing changes, and the message names the file and the reason.
@@ -103,6 +107,8 @@ private:
   ActionEvent seek_event(glm::vec2 px, double time) const;
   void add_icon(const std::string& name, glm::vec2 min, glm::vec2 max, glm::vec4 color, float width);
 
+  const ToolTable* m_tools;
+  const ActionRegistry* m_actions;
   LayoutSpec m_layout;
   ThemeSpec m_theme;
   IconSet m_icons;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "edit/action_vocabulary.hpp"
 #include "input/actions.hpp"
 #include "ui/embedded_ui.hpp"
 
@@ -114,7 +115,8 @@ float ThemeSpec::line(std::string_view name) const {
   return it == line_mm.end() ? 0.5f : it->second;
 }
 
-std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::string_view origin) {
+std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::string_view origin,
+                                                    const ToolTable& tools, const ActionRegistry& actions) {
   return guarded<LayoutSpec>(origin, [&] {
     const json doc = parse_json(text);
     check_header(doc, "bio-sketch-layout");
@@ -140,6 +142,16 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
       const std::string gp = tp + ".groups[" + std::to_string(g) + "]";
       GroupSpec group;
       group.name = read_string(groups[g], gp, "name", false);
+      if (groups[g].is_object() && groups[g].contains("tools")) {
+        if (!groups[g]["tools"].is_boolean() || !groups[g]["tools"].get<bool>())
+          throw SpecError{gp + ".tools", "expected true"};
+        if (groups[g].contains("buttons")) throw SpecError{gp + ".buttons", "a tools group lists no buttons"};
+        for (const ToolInfo& row : tools.rows())
+          group.buttons.push_back({"tool." + std::string(row.name), "", std::string(row.icon), std::nullopt});
+        if (group.buttons.empty()) throw SpecError{gp + ".tools", "the tool table is empty"};
+        t.groups.push_back(std::move(group));
+        continue;
+      }
       const json& buttons = member(groups[g], gp, "buttons");
       if (!buttons.is_array() || buttons.empty()) throw SpecError{gp + ".buttons", "expected a non-empty array"};
       for (std::size_t b = 0; b < buttons.size(); ++b) {
@@ -152,7 +164,7 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
           btn.swatch = parse_color(sw);
           if (!btn.swatch) throw SpecError{bp + ".swatch", "expected a colour \"#rrggbb[aa]\", got \"" + sw + "\""};
         }
-        const ActionInfo* info = find_action(btn.action);
+        const ActionInfo* info = actions.find(btn.action);
         if (!info) throw SpecError{bp + ".action", "unknown action \"" + btn.action + "\""};
         if (auto ok = validate_action_value(*info, btn.value); !ok)
           throw SpecError{bp + ".value", ok.error()};
@@ -266,8 +278,13 @@ T builtin_or_die(const char* name, F parse) {
 }
 }  // namespace
 
+LayoutSpec builtin_layout(const ToolTable& tools, const ActionRegistry& actions) {
+  return builtin_or_die<LayoutSpec>("layout.json", [&](std::string_view text, std::string_view origin) {
+    return parse_layout(text, origin, tools, actions);
+  });
+}
 const LayoutSpec& builtin_layout() {
-  static const LayoutSpec s = builtin_or_die<LayoutSpec>("layout.json", parse_layout);
+  static const LayoutSpec s = builtin_layout(builtin_tools(), builtin_actions());
   return s;
 }
 const ThemeSpec& builtin_theme() {

@@ -10,7 +10,11 @@
 //     "toolbox": { "margin_mm", "padding_mm", "button_mm", "gap_mm", "group_gap_mm",
 //                  "corner_mm", "columns",
 //                  "groups": [ { "name": "...", "buttons": [
-//                      { "action": "tool.ink", "value": "", "icon": "ink" }, ... ] } ] },
+//                      { "action": "edit.undo", "value": "", "icon": "undo" }, ... ] },
+//                              { "name": "tools", "tools": true }, ... ] },
+//                  a group with "tools": true (and no "buttons") holds one button per row
+//                  of the tool table (edit/tool_table.hpp), in table order, with the row's
+//                  icon: the tools are listed there, not here;
 //                  a button may add "swatch": "#rrggbb": a disc of that colour drawn in it
 //                  (the texture tool's colours),
 //     "timeline": { "height_mm", "margin_mm", "padding_mm", "button_mm", "corner_mm",
@@ -35,6 +39,9 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+
+#include "edit/tool_table.hpp"
+#include "input/actions.hpp"
 
 namespace bs::ui {
 
@@ -84,13 +91,17 @@ struct IconPolyline {
 using IconSet = std::map<std::string, std::vector<IconPolyline>, std::less<>>;
 
 // `origin` names the file in messages ("ui/layout.json"). Errors read
-// "<origin>: <json path>: <reason>".
-std::expected<LayoutSpec, std::string> parse_layout(std::string_view json_text, std::string_view origin);
+// "<origin>: <json path>: <reason>". A layout's buttons are checked against `actions`, and
+// its tools group is made from `tools`.
+std::expected<LayoutSpec, std::string> parse_layout(std::string_view json_text, std::string_view origin,
+                                                    const ToolTable& tools, const ActionRegistry& actions);
 std::expected<ThemeSpec, std::string> parse_theme(std::string_view json_text, std::string_view origin);
 std::expected<IconSet, std::string> parse_icons(std::string_view json_text, std::string_view origin);
 
-// The copies of ui/layout.json, theme.json and icons.json built into the binary.
+// The copies of ui/layout.json, theme.json and icons.json built into the binary (the
+// layout with the builtin tools, and with any other tool table).
 const LayoutSpec& builtin_layout();
+LayoutSpec builtin_layout(const ToolTable& tools, const ActionRegistry& actions);
 const ThemeSpec& builtin_theme();
 const IconSet& builtin_icons();
 

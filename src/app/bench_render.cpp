@@ -7,6 +7,7 @@
 
 #include "app/frame.hpp"
 #include "core/paths.hpp"
+#include "edit/action_vocabulary.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
 
@@ -33,7 +34,7 @@ std::shared_ptr<HeadlessCanvas> make_canvas(glm::ivec2 size, const std::filesyst
   c->target.bind();
   c->size = size;
   c->session = std::make_unique<Session>(size, true);
-  auto trace = load_trace(trace_path);
+  auto trace = load_trace(trace_path, builtin_actions());
   if (!trace) throw std::runtime_error(trace.error().message());
   c->session->start_replay(std::move(*trace));
   while (!c->session->replay_finished()) c->session->step();

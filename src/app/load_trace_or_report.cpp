@@ -2,10 +2,12 @@
 
 #include <cstdio>
 
+#include "edit/action_vocabulary.hpp"
+
 namespace bs::app {
 
 std::optional<Trace> load_trace_or_report(const std::string& path) {
-  auto t = load_trace(path);
+  auto t = load_trace(path, builtin_actions());
   if (!t) {
     // The message names the file, the event index and the reason.
     std::fprintf(stderr, "biosketch: bad trace: %s\n", t.error().message().c_str());

@@ -6,8 +6,8 @@
 
 namespace bs::app {
 
-Session::Session(glm::ivec2 view_px, bool synchronous_geometry)
-    : m_view(view_px), m_editor(synchronous_geometry) {
+Session::Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools)
+    : m_view(view_px), m_editor(synchronous_geometry, tools), m_ui(tools, m_editor.actions()) {
   // The data files are optional: a kiosk with a broken layout keeps the built-in one.
   const auto layout = ui_path("layout.json"), theme = ui_path("theme.json");
   if (std::filesystem::exists(layout)) {
@@ -39,7 +39,7 @@ bool Session::replay_finished() const {
 
 void Session::start_recording(std::string path) {
   m_record_path = path;
-  m_recorder.emplace(std::filesystem::path(path), m_view, 0);
+  m_recorder.emplace(std::filesystem::path(path), m_view, 0, m_editor.actions());
 }
 
 std::optional<std::string> Session::finish_recording() {
@@ -114,14 +114,13 @@ void Session::step() {
 
 void Session::sync_ui() {
   ui::UiState s = m_ui.state();
-  s.active_tool = std::string("tool.") + tool_name(m_editor.tool());
+  s.active_tool = "tool." + std::string(m_editor.tool_name());
   s.category = category_info(m_editor.category()).name;
-  s.playing = m_editor.playing();
-  s.time = m_editor.play_time();
+  s.playing = m_editor.timeline().playing();
+  s.time = m_editor.timeline().time();
   s.implemented_tools.clear();
-  for (Tool t : {Tool::ink, Tool::brush, Tool::eraser, Tool::texture, Tool::fill, Tool::arrow, Tool::flow,
-                 Tool::gradient, Tool::cut, Tool::cells, Tool::navigate})
-    if (tool_is_implemented(t)) s.implemented_tools.push_back(std::string("tool.") + tool_name(t));
+  for (const ToolInfo& t : m_editor.tools().rows())
+    if (t.available()) s.implemented_tools.push_back("tool." + std::string(t.name));
   // The bar shows while a container is being filled or a shape meshed (live kiosk only:
   // the headless replay waits for both on the step they start).
   s.progress.reset();

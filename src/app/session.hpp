@@ -23,7 +23,9 @@ namespace bs::app {
 class Session {
 public:
   // synchronous_geometry: see Editor (true for headless replay, false for the live kiosk).
-  Session(glm::ivec2 view_px, bool synchronous_geometry);
+  // `tools` (which must outlive the session) makes the editor's tools, the vocabulary and
+  // the toolbox's tool buttons.
+  Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools = builtin_tools());
 
   // Live input from a device, stamped with the simulation time at which it is applied.
   // Pointer events go through palm rejection and UI hit testing first.
@@ -67,7 +69,7 @@ public:
 
   // Simulated seconds after the last trace event before a replay counts as ended, so
   // that what the last events started (a pen lift that commits a region) has happened.
-  static constexpr double kReplayTail = 1.0;  // > BrushTool::kCommitDelay
+  static constexpr double kReplayTail = 1.0;  // > RegionBrush::kCommitDelay
 
 private:
   void route_pointer(const PointerEvent& p, bool through_ui);
@@ -77,7 +79,7 @@ private:
   glm::ivec2 m_view;
   SimClock m_clock;
   Editor m_editor;
-  ui::Ui m_ui;
+  ui::Ui m_ui;  // after the editor: it reads the editor's vocabulary
   PalmFilter m_palm;
   GestureRecognizer m_gestures;
   std::optional<TracePlayer> m_player;

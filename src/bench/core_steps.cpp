@@ -5,6 +5,7 @@
 
 #include "core/paths.hpp"
 #include "core/sim_clock.hpp"
+#include "edit/action_vocabulary.hpp"
 #include "input/palm_filter.hpp"
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
@@ -39,7 +40,7 @@ void replay_in_core(const Trace& trace) {
 }
 
 Trace load_bundled(const char* rel) {
-  auto t = load_trace(content_path(rel));
+  auto t = load_trace(content_path(rel), builtin_actions());
   if (!t) throw std::runtime_error(t.error().message());
   return std::move(*t);
 }

@@ -1,8 +1,17 @@
-# The editor: input routing, tools (edit/tools/, one file pair a tool), commands and undo.
+# The editor: input routing, the tool table and its tools (edit/tools/, one file pair a
+# tool), the action vocabulary, commands and undo.
 add_library(bs_edit
   editor.cpp
-  editor_distributions.cpp
+  tool_table.cpp
+  action_vocabulary.cpp
+  region_brush.cpp
+  camera_drag.cpp
   shape_placement.cpp
+  tools/ink_tool.cpp
   tools/brush_tool.cpp
+  tools/eraser_tool.cpp
+  tools/texture_tool.cpp
+  tools/fill_tool.cpp
+  tools/navigate_tool.cpp
 )
-target_link_libraries(bs_edit PUBLIC bs_model bs_derive bs_io bs_input bs_core)
+target_link_libraries(bs_edit PUBLIC bs_model bs_derive bs_story bs_io bs_input bs_core)

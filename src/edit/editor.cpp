@@ -2,83 +2,81 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include <glm/geometric.hpp>
-#include <string>
 
 #include "core/job_pool.hpp"
 #include "core/log.hpp"
-#include "io/scene_file.hpp"
 #include "derive/fill_service.hpp"
 #include "derive/geometry_service.hpp"
-#include "io/scene_export.hpp"
+#include "edit/action_vocabulary.hpp"
 #include "edit/shape_placement.hpp"
+#include "io/scene_export.hpp"
+#include "io/scene_file.hpp"
 
 namespace bs {
 
+// The editor's own commands: every action of the vocabulary that is neither "tool.<name>"
+// nor a tool's own. `in_play` marks those that work in play mode (nothing that edits).
+struct Editor::Command {
+  std::string_view name;
+  bool (Editor::*run)(const ActionValue&);
+  bool in_play;
+};
+
 namespace {
 
-struct ToolEntry {
-  Tool tool;
-  const char* name;
-  bool implemented;
-};
-
-// Tools that later capabilities fill in still select (so the toolbox highlights them),
-// but ignore canvas input until they exist.
-constexpr ToolEntry kTools[] = {
-    {Tool::ink, "ink", true},        {Tool::brush, "brush", true},     {Tool::eraser, "eraser", true},
-    {Tool::texture, "texture", true}, {Tool::fill, "fill", true},       {Tool::arrow, "arrow", false},
-    {Tool::flow, "flow", false},
-    {Tool::gradient, "gradient", false}, {Tool::cut, "cut", false},     {Tool::cells, "cells", false},
-    {Tool::navigate, "navigate", false},
-};
-
-bool finite(glm::vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
-
-float dist_to_segment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 ab = b - a;
-  const float len2 = ab.x * ab.x + ab.y * ab.y;
-  float t = len2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / len2 : 0.0f;
-  t = std::fmax(0.0f, std::fmin(1.0f, t));
-  const glm::vec2 d = p - (a + t * ab);
-  return std::sqrt(d.x * d.x + d.y * d.y);
-}
+constexpr bool kEdits = false, kPlays = true;
 
 }  // namespace
 
-const char* tool_name(Tool t) {
-  for (const auto& e : kTools)
-    if (e.tool == t) return e.name;
-  return "?";
+std::span<const Editor::Command> Editor::commands() {
+  // clang-format off
+  static constexpr Command kCommands[] = {
+    {"shape.category", &Editor::set_category, kEdits},
+    {"shape.commit", &Editor::commit_shape, kEdits},
+    {"shape.import", &Editor::import_asset, kEdits},
+    {"scene.export_gltf", &Editor::export_scene, kPlays},
+    {"scene.save", &Editor::save_scene, kPlays},
+    {"scene.load", &Editor::load_scene, kEdits},
+    {"edit.undo", &Editor::undo, kEdits},
+    {"edit.redo", &Editor::redo, kEdits},
+    {"edit.clear", &Editor::clear, kEdits},
+    {"timeline.play", &Editor::timeline_play, kPlays},
+    {"timeline.pause", &Editor::timeline_pause, kPlays},
+    {"timeline.toggle", &Editor::timeline_toggle, kPlays},
+    {"timeline.seek", &Editor::timeline_seek, kPlays},
+    {"mode.create", &Editor::mode_create, kPlays},
+    {"mode.play", &Editor::mode_play, kPlays},
+    {"camera.reset", &Editor::camera_reset, kPlays},
+    {"camera.preset", &Editor::camera_preset, kPlays},
+    {"camera.orbit", &Editor::camera_orbit, kPlays},
+    {"camera.zoom", &Editor::camera_zoom, kPlays},
+    {"camera.pan", &Editor::camera_pan, kPlays},
+  };
+  // clang-format on
+  return kCommands;
 }
 
-std::optional<Tool> tool_from_action(std::string_view action) {
-  if (!action.starts_with("tool.")) return std::nullopt;
-  const auto name = action.substr(5);
-  for (const auto& e : kTools)
-    if (name == e.name) return e.tool;
-  return std::nullopt;
-}
-
-bool tool_is_implemented(Tool t) {
-  for (const auto& e : kTools)
-    if (e.tool == t) return e.implemented;
-  return false;
-}
-
-Editor::Editor(bool synchronous_geometry)
-    : m_geometry(std::make_unique<GeometryService>([] {
+Editor::Editor(bool synchronous_geometry, const ToolTable& tools)
+    : m_table(tools),
+      m_actions(make_action_registry(tools)),
+      m_synchronous_geometry(synchronous_geometry),
+      m_pool(std::make_unique<JobPool>(1)),
+      m_geometry(std::make_unique<GeometryService>([] {
         GeometryServiceSettings g;
         g.polygonizer_threads = 2;  // the meshing job may use both cores in bursts
         return g;
       }())),
-      m_synchronous_geometry(synchronous_geometry),
-      m_fill_pool(std::make_unique<JobPool>(1)),
-      m_fills(std::make_unique<FillService>(*m_fill_pool)) {}
+      m_fills(std::make_unique<FillService>(*m_pool)) {
+  if (m_table.rows().empty()) throw std::invalid_argument("editor: the tool table is empty");
+  for (const ToolInfo& row : m_table.rows()) m_tools.push_back(row.make ? row.make() : nullptr);
+  if (Tool* t = current()) t->select(*this);
+}
 
-// m_fills is declared after m_fill_pool, so it cancels and waits for its jobs before the
-// pool's threads are joined.
+// The services are declared after the pool, so they cancel and wait for their jobs before
+// its threads are joined.
 Editor::~Editor() = default;
 
 const std::vector<FillGeometry>& Editor::fill_geometry() const { return m_fills->fills(); }
@@ -91,12 +89,12 @@ void Editor::wait_for_geometry() {
 }
 
 const TriMesh* Editor::shape_mesh(std::uint32_t id) const {
-  if (auto it = m_asset_meshes.find(id); it != m_asset_meshes.end()) return &it->second.mesh;
+  if (const TriMesh* m = m_imported.mesh(id)) return m;
   return m_geometry->mesh(id);
 }
 
 std::uint64_t Editor::shape_mesh_revision(std::uint32_t id) const {
-  if (auto it = m_asset_meshes.find(id); it != m_asset_meshes.end()) return it->second.mesh_revision;
+  if (m_imported.mesh(id)) return m_imported.mesh_revision(id);
   return m_geometry->mesh_revision(id);
 }
 
@@ -108,62 +106,43 @@ std::expected<void, std::string> Editor::export_gltf(const std::string& path) {
                           {[this](std::uint32_t id) { return shape_mesh(id); }, m_fibres.fields(), m_fills->fills()});
 }
 
-void Editor::sync_assets() {
-  std::map<std::uint32_t, AssetMesh> next;
-  for (const auto& shape : m_doc.shapes) {
-    if (shape.asset.empty()) continue;
-    if (auto it = m_asset_meshes.find(shape.id); it != m_asset_meshes.end() && it->second.shape_revision == shape.revision) {
-      next[shape.id] = std::move(it->second);
-      continue;
-    }
-    // Files were checked when imported; one that has since gone bad leaves the shape empty.
-    auto mesh = m_assets.get(shape.asset);
-    if (!mesh) {
-      log::error("imported shape " + std::to_string(shape.id) + ": " + mesh.error());
-      continue;
-    }
-    next[shape.id] = AssetMesh{shape.revision, m_next_asset_revision++, translated(**mesh, shape.asset_offset)};
-  }
-  m_asset_meshes = std::move(next);
+void Editor::set_view_aspect(float aspect) {
+  if (!std::isfinite(aspect) || aspect <= 0) return;
+  m_camera.aspect = aspect;
+  m_region.set_aspect(aspect);
 }
 
-bool Editor::import_asset(const std::string& name) {
-  const auto path = AssetLibrary::resolve(name);
-  auto mesh = m_assets.get(path);
-  if (!mesh) {
-    // Refused files change nothing: no shape, no undo step.
-    log::error("shape.import: " + mesh.error());
-    return false;
-  }
-  begin_edit();
-  Shape shape;
-  shape.id = m_doc.next_shape_id++;
-  shape.category = m_category;
-  shape.color = category_info(m_category).color;
-  shape.asset = path.string();
-  shape.asset_offset = m_camera.target;
-  shape.revision = 1;
-  m_doc.shapes.push_back(std::move(shape));
-  ++m_doc.revision;
-  sync_geometry();
+// ---- the document ---------------------------------------------------------------------
+
+void Editor::push_undo(Document before) {
+  m_undo.push_back(std::move(before));
+  if (m_undo.size() > kUndoLimit) m_undo.erase(m_undo.begin());
+  m_redo.clear();
+}
+
+bool Editor::change(const std::function<void(Document&)>& edit, UndoStep undo) {
+  Document before = m_doc;
+  edit(m_doc);
+  if (!stamp_revisions(m_doc, before, m_revisions)) return false;
+  if (undo == UndoStep::new_step || m_undo.empty()) push_undo(std::move(before));
+  sync_derived();
   return true;
 }
 
-void Editor::sync_geometry() {
-  sync_assets();
-  m_geometry->sync(m_doc.shapes);
-  if (m_synchronous_geometry) m_geometry->wait_idle();
-  m_geometry->collect();
+void Editor::replace_document(Document doc) {
+  m_doc = std::move(doc);
   sync_derived();
 }
 
 void Editor::sync_derived() {
+  m_imported.sync(m_doc.shapes, m_assets);
+  // Fields are rebuilt now (the next region's placement ray-casts them); meshes follow.
+  m_geometry->sync(m_doc.shapes);
+  if (m_synchronous_geometry) m_geometry->wait_idle();
+  m_geometry->collect();
   m_fibres.sync(m_doc.fibres);
   // Fills read the shapes' fields, which sync() above has just brought up to date.
-  m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry, [this](std::uint32_t id) -> const TriMesh* {
-    auto it = m_asset_meshes.find(id);
-    return it == m_asset_meshes.end() ? nullptr : &it->second.mesh;
-  });
+  m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry, [this](std::uint32_t id) { return m_imported.mesh(id); });
   if (m_synchronous_geometry) m_fills->wait_idle();
   m_fills->collect();
 }
@@ -192,27 +171,168 @@ void Editor::commit_region(const CommittedRegion& c) {
       if (depth > 0) placed = place_region(c.region, c.aspect, at_host, {});
     }
   }
-  begin_edit();
-  Shape* target = nullptr;
-  if (placed.extend_shape_id)
-    for (auto& shape : m_doc.shapes)
-      if (shape.id == *placed.extend_shape_id) target = &shape;
-  if (!target) {
-    Shape shape;
-    shape.id = m_doc.next_shape_id++;
-    shape.category = m_category;
-    shape.color = category_info(m_category).color;
-    m_doc.shapes.push_back(std::move(shape));
-    target = &m_doc.shapes.back();
-  }
-  target->parts.push_back(std::move(placed.part));
-  ++target->revision;
-  ++m_doc.revision;
-  // The field is rebuilt now (the next region's placement ray-casts it); the mesh follows.
-  sync_geometry();
+  change([&](Document& d) {
+    Shape* target = nullptr;
+    if (placed.extend_shape_id)
+      for (auto& shape : d.shapes)
+        if (shape.id == *placed.extend_shape_id) target = &shape;
+    if (!target) {
+      Shape shape;
+      shape.id = d.next_shape_id++;
+      shape.category = m_category;
+      shape.color = category_info(m_category).color;
+      d.shapes.push_back(std::move(shape));
+      target = &d.shapes.back();
+    }
+    target->parts.push_back(std::move(placed.part));
+  });
 }
 
-bool Editor::save_scene(const std::string& path) {
+// ---- input ----------------------------------------------------------------------------
+
+void Editor::apply(const PointerEvent& e) {
+  if (!std::isfinite(e.pos.x) || !std::isfinite(e.pos.y)) return;  // validated upstream; never reaches the document
+  if (e.source == PointerSource::touch) return;  // fingers navigate through gestures
+  // A contact that starts without the primary button navigates, whatever the tool; in play
+  // mode every contact does. Its later events follow it (buttons may change mid-drag).
+  const bool navigating = e.phase == PointerPhase::down ? (!(e.buttons & kButtonPrimary) || !m_timeline.editing())
+                                                        : m_camera_drag.dragging(e.id);
+  if (navigating) {
+    m_camera_drag.apply(m_camera, e, m_camera.aspect);
+    return;
+  }
+  Tool* tool = current();
+  if (e.eraser && !(tool && tool->handles_eraser_end())) {
+    const int eraser = m_table.find("eraser");
+    tool = eraser >= 0 ? m_tools[std::size_t(eraser)].get() : nullptr;
+  }
+  if (tool) tool->pointer(*this, e);  // unavailable tools ignore canvas input
+}
+
+void Editor::select_tool(int row) {
+  Tool* next = m_tools[std::size_t(row)].get();
+  // The region brush's live region survives a switch to a tool that continues or carves
+  // it; any other tool commits it first.
+  if (!(next && next->keeps_live_region())) m_region.commit_now();
+  if (Tool* t = current()) t->deselect(*this);
+  m_current = row;
+  if (next) next->select(*this);
+  else log::info("tool '" + std::string(tool_name()) + "' is not available yet");
+}
+
+ToolOverlay Editor::overlay() const {
+  ToolOverlay out;
+  if (Tool* t = current(); t && m_timeline.editing()) t->overlay(*this, out);
+  return out;
+}
+
+bool Editor::apply(const ActionEvent& a) {
+  const ActionInfo* info = m_actions.find(a.name);
+  if (!info) {
+    log::warn("unknown action '" + a.name + "'");
+    return false;
+  }
+  auto value = parse_action_value(*info, a.value);
+  if (!value) {
+    log::warn(a.name + ": " + value.error());
+    return false;
+  }
+  if (a.name.starts_with("tool.")) {
+    if (!m_timeline.editing()) {
+      log::info(a.name + ": tools are off in play mode");
+      return false;
+    }
+    select_tool(m_table.find(std::string_view(a.name).substr(5)));
+    return true;
+  }
+  if (!info->available) {
+    log::info("action '" + a.name + "' is not available yet");
+    return false;
+  }
+  if (const int owner = m_table.owner_of(a.name); owner >= 0) {
+    if (!m_timeline.editing()) {
+      log::info(a.name + ": editing is off in play mode");
+      return false;
+    }
+    Tool* t = m_tools[std::size_t(owner)].get();
+    return t && t->action(*this, a.name, *value);
+  }
+  for (const Command& c : commands())
+    if (c.name == a.name) {
+      if (!c.in_play && !m_timeline.editing()) {
+        log::info(a.name + ": editing is off in play mode");
+        return false;
+      }
+      return (this->*c.run)(*value);
+    }
+  log::warn("action '" + a.name + "' has no handler");  // a vocabulary entry nobody implements
+  return false;
+}
+
+void Editor::step(double now, double dt) {
+  m_region.step(now);
+  while (auto c = m_region.take_committed()) commit_region(*c);
+  // Meshes finished on the worker since the last step.
+  if (m_geometry->busy() || m_geometry->collect()) {
+    if (m_synchronous_geometry) m_geometry->wait_idle();
+    m_geometry->collect();
+  }
+  // Clones placed since the last step (all of them when replaying synchronously).
+  if (m_fills->busy() && m_synchronous_geometry) m_fills->wait_idle();
+  m_fills->collect();
+  for (auto& t : m_tools)
+    if (t) t->step(*this, now, dt);
+  m_timeline.step(dt);
+}
+
+// ---- commands -------------------------------------------------------------------------
+
+bool Editor::set_category(const ActionValue& v) {
+  auto c = category_from_name(v.text);
+  if (!c) return false;  // the vocabulary's choices are the category names
+  m_category = *c;
+  return true;
+}
+
+bool Editor::commit_shape(const ActionValue&) {
+  m_region.commit_now();
+  return true;
+}
+
+bool Editor::import_asset(const ActionValue& v) {
+  const auto path = AssetLibrary::resolve(v.text);
+  auto mesh = m_assets.get(path);
+  if (!mesh) {
+    // Refused files change nothing: no shape, no undo step.
+    log::error("shape.import: " + mesh.error());
+    return false;
+  }
+  change([&](Document& d) {
+    Shape shape;
+    shape.id = d.next_shape_id++;
+    shape.category = m_category;
+    shape.color = category_info(m_category).color;
+    shape.asset = path.string();
+    shape.asset_offset = m_camera.target;
+    d.shapes.push_back(std::move(shape));
+  });
+  return true;
+}
+
+bool Editor::export_scene(const ActionValue& v) {
+  // From a kiosk toolbox there is no file dialog: the default name goes to the working
+  // folder (deploy/run.sh runs in the checkout, so it lands next to out/).
+  const std::string path = v.text.empty() ? std::string(kDefaultExportPath) : v.text;
+  if (auto r = export_gltf(path); !r) {
+    log::error("glTF export to " + path + " failed: " + r.error());
+    return false;
+  }
+  log::info("scene exported to " + path);
+  return true;
+}
+
+bool Editor::save_scene(const ActionValue& v) {
+  const std::string path = v.text.empty() ? m_scene_path : v.text;
   if (const auto dir = std::filesystem::path(path).parent_path(); !dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);  // a failure is reported by the save itself
@@ -226,338 +346,106 @@ bool Editor::save_scene(const std::string& path) {
   return true;
 }
 
-bool Editor::load_scene(const std::string& path) {
+bool Editor::load_scene(const ActionValue& v) {
+  const std::string path = v.text.empty() ? m_scene_path : v.text;
   auto doc = load_document(path);
   if (!doc) {
     // A refused file changes nothing: the scene on the table stays as it was.
     log::error("scene.load: " + doc.error());
     return false;
   }
-  m_brush.discard();
-  m_live.clear();
-  // Derived geometry is cached by (id, revision): the file's revisions come from another
-  // editing history, so they are moved past every revision this session has seen.
-  std::uint64_t seen = 0;
-  auto see = [&](const Document& d) {
-    seen = std::max(seen, d.revision);
-    for (const auto& x : d.shapes) seen = std::max(seen, x.revision);
-    for (const auto& x : d.fibres) seen = std::max(seen, x.revision);
-    for (const auto& x : d.fills) seen = std::max(seen, x.revision);
-  };
-  see(m_doc);
-  for (const auto& d : m_undo) see(d);
-  for (const auto& d : m_redo) see(d);
-  begin_edit();  // loading is undoable: the scene it replaced is one undo away
-  m_doc = std::move(*doc);
-  m_doc.revision += seen + 1;
-  for (auto& x : m_doc.shapes) x.revision += seen + 1;
-  for (auto& x : m_doc.fibres) x.revision += seen + 1;
-  for (auto& x : m_doc.fills) x.revision += seen + 1;
-  m_open_fibre = 0;
-  m_fill_container = 0;
-  m_texture_frame.reset();
-  if (m_tool == Tool::texture) open_texture_frame();
+  m_region.discard();
+  // The file's revisions belong to another editing history: every element gets a fresh one.
+  restamp_all(*doc, m_revisions);
+  push_undo(m_doc);  // loading is undoable: the scene it replaced is one undo away
+  for (auto& t : m_tools)
+    if (t) t->forget_elements(*this);
   m_scene_path = path;
-  sync_geometry();
+  replace_document(std::move(*doc));
   log::info("scene loaded from " + path);
   return true;
 }
 
-void Editor::select_tool(Tool t) {
-  // The eraser tool carves a region being painted (like the pen's eraser end), so picking
-  // it does not commit the region; any other tool does.
-  const bool painting = m_tool == Tool::brush || m_tool == Tool::fill;
-  if (painting && t != Tool::brush && t != Tool::eraser) m_brush.commit_now();
-  m_tool = t;
-  m_live.clear();
-  // Each pick of the texture tool opens a new exemplar frame facing the current view;
-  // each pick of the fill tool starts by choosing a container.
-  m_texture_frame.reset();
-  if (t == Tool::texture) open_texture_frame();
-  if (t == Tool::fill) m_fill_container = 0;
-  if (!tool_is_implemented(t)) log::info(std::string("tool '") + tool_name(t) + "' is not available yet");
+bool Editor::undo(const ActionValue&) {
+  if (m_undo.empty()) return true;
+  m_redo.push_back(std::move(m_doc));
+  Document doc = std::move(m_undo.back());
+  m_undo.pop_back();
+  replace_document(std::move(doc));
+  return true;
 }
 
-void Editor::begin_edit() {
-  m_undo.push_back(m_doc);
-  if (m_undo.size() > kUndoLimit) m_undo.erase(m_undo.begin());
-  m_redo.clear();
+bool Editor::redo(const ActionValue&) {
+  if (m_redo.empty()) return true;
+  m_undo.push_back(std::move(m_doc));
+  Document doc = std::move(m_redo.back());
+  m_redo.pop_back();
+  replace_document(std::move(doc));
+  return true;
 }
 
-std::vector<Stroke> Editor::live_strokes() const {
-  std::vector<Stroke> out;
-  out.reserve(m_live.size());
-  for (const auto& [id, s] : m_live) out.push_back(s);
-  return out;
+bool Editor::clear(const ActionValue&) {
+  m_region.discard();
+  change([](Document& d) { d.clear(); });
+  for (auto& t : m_tools)
+    if (t) t->forget_elements(*this);
+  return true;
 }
 
-std::size_t Editor::erase_at(glm::vec2 pos, bool snapshot_first) {
-  // Positions are normalised per axis and the eraser radius is in view units, so the
-  // eraser is slightly elliptical on wide views: fine for whole-stroke erasing.
-  auto& ink = m_doc.ink;
-  std::size_t removed = 0;
-  for (std::size_t i = ink.size(); i-- > 0;) {
-    const auto& s = ink[i].samples;
-    bool hit = false;
-    for (std::size_t k = 0; k < s.size() && !hit; ++k) {
-      const glm::vec2 b = s[k].pos, a = k ? s[k - 1].pos : b;
-      hit = dist_to_segment(pos, a, b) <= kEraserRadius + 0.5f * ink[i].width;
-    }
-    if (!hit) continue;
-    if (removed == 0 && snapshot_first) begin_edit();
-    ++removed;
-    ink.erase(ink.begin() + std::ptrdiff_t(i));
-  }
-  if (removed) ++m_doc.revision;
-  return removed;
+bool Editor::timeline_play(const ActionValue&) {
+  m_timeline.play();
+  return true;
 }
 
-void Editor::apply(const PointerEvent& e) {
-  if (!finite(e.pos)) return;  // validated upstream; a NaN must still never reach the document
-  // Touch navigates (camera gestures come with the 3D view); only pen and mouse edit.
-  if (e.source == PointerSource::touch) return;
-
-  if (m_tool == Tool::brush) {
-    m_brush.apply(e);  // the eraser end carves the live region
-    return;
-  }
-  if (m_tool == Tool::texture && !e.eraser) {
-    apply_texture(e);
-    return;
-  }
-  if (m_tool == Tool::fill) {
-    apply_fill(e);
-    return;
-  }
-  if (m_tool == Tool::eraser && m_brush.has_live_region()) {
-    PointerEvent carve = e;
-    carve.eraser = true;
-    m_brush.apply(carve);
-    return;
-  }
-  const bool erasing = e.eraser || m_tool == Tool::eraser;
-  if (erasing) {
-    switch (e.phase) {
-      case PointerPhase::down:
-        m_erasing[e.id] = false;
-        [[fallthrough]];
-      case PointerPhase::move: {
-        auto it = m_erasing.find(e.id);
-        if (it == m_erasing.end()) return;  // hover
-        // One undo step per eraser contact, however many strokes it removes.
-        if (erase_at(e.pos, !it->second) > 0) it->second = true;
-        return;
-      }
-      case PointerPhase::up:
-      case PointerPhase::cancel:
-        m_erasing.erase(e.id);
-        return;
-    }
-  }
-
-  if (m_tool != Tool::ink) return;  // other tools arrive with their capabilities
-  const float pressure = std::isfinite(e.pressure) ? std::fmax(0.0f, std::fmin(1.0f, e.pressure)) : 1.0f;
-  const StrokeSample sample{e.pos, pressure, e.time};
-  switch (e.phase) {
-    case PointerPhase::down: {
-      Stroke s;
-      s.samples.push_back(sample);
-      m_live[e.id] = std::move(s);
-      return;
-    }
-    case PointerPhase::move: {
-      auto it = m_live.find(e.id);
-      if (it != m_live.end()) it->second.samples.push_back(sample);
-      return;
-    }
-    case PointerPhase::up: {
-      auto it = m_live.find(e.id);
-      if (it == m_live.end()) return;
-      it->second.samples.push_back(sample);
-      begin_edit();
-      m_doc.ink.push_back(std::move(it->second));
-      ++m_doc.revision;
-      m_live.erase(it);
-      return;
-    }
-    case PointerPhase::cancel:
-      m_live.erase(e.id);  // a cancelled contact (e.g. a palm) leaves no ink
-      return;
-  }
+bool Editor::timeline_pause(const ActionValue&) {
+  m_timeline.pause();
+  return true;
 }
 
-void Editor::set_view_aspect(float aspect) {
-  if (!std::isfinite(aspect) || aspect <= 0) return;
-  m_camera.aspect = aspect;
-  m_brush.set_aspect(aspect);
+bool Editor::timeline_toggle(const ActionValue&) {
+  m_timeline.toggle();
+  return true;
 }
 
-namespace {
+bool Editor::timeline_seek(const ActionValue& v) { return m_timeline.seek(v.number); }
 
-// "dx dy" as the camera actions carry it.
-std::optional<glm::vec2> parse_pair(const std::string& v) {
-  char* end = nullptr;
-  const float x = std::strtof(v.c_str(), &end);
-  if (end == v.c_str()) return std::nullopt;
-  char* end2 = nullptr;
-  const float y = std::strtof(end, &end2);
-  if (end2 == end || !std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
-  return glm::vec2{x, y};
+bool Editor::mode_create(const ActionValue&) {
+  m_timeline.set_mode(StoryMode::create);
+  return true;
 }
 
-}  // namespace
-
-bool Editor::apply_camera(const ActionEvent& a) {
-  if (a.name == "camera.reset") {
-    m_camera.reset();
-    return true;
+bool Editor::mode_play(const ActionValue&) {
+  // Play mode stops editing: a region being painted is committed, contacts in progress
+  // end (their tool is deselected and selected again when editing resumes).
+  m_region.commit_now();
+  if (Tool* t = current()) {
+    t->deselect(*this);
+    t->select(*this);
   }
-  if (a.name == "camera.preset") return m_camera.preset(a.value.c_str());
-  if (a.name == "camera.zoom") {
-    char* end = nullptr;
-    const float f = std::strtof(a.value.c_str(), &end);
-    if (end == a.value.c_str() || !std::isfinite(f) || f <= 0) return false;
-    m_camera.zoom(f);
-    return true;
-  }
-  const auto d = parse_pair(a.value);
-  if (!d) {
-    log::warn(a.name + " needs \"dx dy\", got '" + a.value + "'");
-    return false;
-  }
-  if (a.name == "camera.orbit") {
-    m_camera.orbit(*d);
-    return true;
-  }
-  if (a.name == "camera.pan") {
-    m_camera.pan(*d);
-    return true;
-  }
-  return false;
+  m_timeline.set_mode(StoryMode::play);
+  return true;
 }
 
-bool Editor::apply(const ActionEvent& a) {
-  if (a.name.starts_with("camera.")) return apply_camera(a);
-  if (a.name == "shape.category") {
-    auto c = category_from_name(a.value);
-    if (!c) {
-      log::warn("shape.category: unknown category '" + a.value + "'");
-      return false;
-    }
-    m_category = *c;
-    return true;
-  }
-  if (auto t = tool_from_action(a.name)) {
-    select_tool(*t);
-    return true;
-  }
-  if (a.name == "scene.export_gltf") {
-    // From a kiosk toolbox there is no file dialog: the default name goes to the working
-    // folder (deploy/run.sh runs in the checkout, so it lands next to out/).
-    const std::string path = a.value.empty() ? std::string(kDefaultExportPath) : a.value;
-    if (auto r = export_gltf(path); !r) {
-      log::error("glTF export to " + path + " failed: " + r.error());
-      return false;
-    }
-    log::info("scene exported to " + path);
-    return true;
-  }
-  if (a.name == "shape.import") return import_asset(a.value);
-  if (a.name == "scene.save") return save_scene(a.value.empty() ? m_scene_path : a.value);
-  if (a.name == "scene.load") return load_scene(a.value.empty() ? m_scene_path : a.value);
-  if (a.name == "texture.color") return set_texture_color(a.value);
-  if (a.name == "texture.synthesize") return synthesize_texture();
-  if (a.name == "texture.k") {
-    char* end = nullptr;
-    const float k = std::strtof(a.value.c_str(), &end);
-    if (end == a.value.c_str() || !std::isfinite(k) || k < 1.0f || m_doc.fibres.empty()) {
-      log::warn("texture.k needs a number >= 1 and a fibre field, got '" + a.value + "'");
-      return false;
-    }
-    begin_edit();
-    FibreField& f = m_doc.fibres.back();
-    f.k = std::fmin(k, 64.0f);  // synthesis clamps to 64 too
-    ++f.revision;
-    ++m_doc.revision;
-    sync_derived();
-    return true;
-  }
-  if (a.name == "fill.run") return run_fill();
-  if (a.name == "shape.commit") {
-    m_brush.commit_now();
-    return true;
-  }
-  if (a.name == "edit.undo") {
-    if (m_undo.empty()) return true;
-    m_redo.push_back(std::move(m_doc));
-    m_doc = std::move(m_undo.back());
-    m_undo.pop_back();
-    m_doc.revision = m_redo.back().revision + 1;
-    sync_geometry();
-    return true;
-  }
-  if (a.name == "edit.redo") {
-    if (m_redo.empty()) return true;
-    m_undo.push_back(std::move(m_doc));
-    m_doc = std::move(m_redo.back());
-    m_redo.pop_back();
-    m_doc.revision = m_undo.back().revision + 1;
-    sync_geometry();
-    return true;
-  }
-  if (a.name == "edit.clear") {
-    m_brush.discard();
-    if (m_doc.ink.empty() && m_doc.shapes.empty() && m_doc.fibres.empty() && m_doc.fills.empty()) return true;
-    begin_edit();
-    m_doc.ink.clear();
-    m_doc.shapes.clear();
-    m_doc.fibres.clear();
-    m_doc.fills.clear();
-    m_open_fibre = 0;
-    m_fill_container = 0;
-    ++m_doc.revision;
-    sync_geometry();
-    return true;
-  }
-  if (a.name == "timeline.play" || a.name == "mode.play") {
-    m_playing = true;
-    return true;
-  }
-  if (a.name == "timeline.pause" || a.name == "mode.create") {
-    m_playing = false;
-    return true;
-  }
-  if (a.name == "timeline.toggle") {
-    m_playing = !m_playing;
-    return true;
-  }
-  if (a.name == "timeline.seek") {
-    char* end = nullptr;
-    const double t = std::strtod(a.value.c_str(), &end);
-    if (a.value.empty() || end == a.value.c_str() || !std::isfinite(t) || t < 0) {
-      log::warn("timeline.seek needs a time in seconds >= 0, got '" + a.value + "'");
-      return false;
-    }
-    m_play_time = t;
-    return true;
-  }
-  log::debug("action '" + a.name + "' does nothing yet");
-  return false;
+bool Editor::camera_reset(const ActionValue&) {
+  m_camera.reset();
+  return true;
 }
 
-void Editor::step(double now, double dt) {
-  m_brush.step(now);
-  while (auto c = m_brush.take_committed()) commit_region(*c);
-  // Meshes finished on the worker since the last step.
-  if (m_geometry->busy() || m_geometry->collect()) {
-    if (m_synchronous_geometry) m_geometry->wait_idle();
-    m_geometry->collect();
-  }
-  // Clones placed since the last step (all of them when replaying synchronously).
-  if (m_fills->busy() && m_synchronous_geometry) m_fills->wait_idle();
-  m_fills->collect();
-  step_dolly(now);
-  if (m_playing) m_play_time += dt;
+bool Editor::camera_preset(const ActionValue& v) { return m_camera.preset(v.text.c_str()); }
+
+bool Editor::camera_orbit(const ActionValue& v) {
+  m_camera.orbit(glm::vec2(v.pair));
+  return true;
+}
+
+bool Editor::camera_zoom(const ActionValue& v) {
+  m_camera.zoom(float(v.number));
+  return true;
+}
+
+bool Editor::camera_pan(const ActionValue& v) {
+  m_camera.pan(glm::vec2(v.pair));
+  return true;
 }
 
 }  // namespace bs

@@ -5,7 +5,7 @@
 // of the surface under it; a region over empty space makes a new shape in the plane
 // through the camera's target.
 //
-// Input: view_region stamps in view units (u = x * aspect, v = y; edit/tools/brush_tool.hpp),
+// Input: view_region stamps in view units (u = x * aspect, v = y; edit/region_brush.hpp),
 // the aspect it was painted at, the camera it was painted through, and the shapes that
 // may be extended (the caller picks them, e.g. only shapes of the brush's category, so
 // that a cell painted over a vessel does not merge into the vessel).

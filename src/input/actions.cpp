@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <stdexcept>
 
 #include "input/number_text.hpp"
 
@@ -18,41 +19,19 @@ using A = ActionArity;
 using K = ActionValueKind;
 
 // An action that takes no value.
-constexpr ActionInfo plain(std::string_view name, std::string_view description) {
-  return {name, A::none, K::none, {}, -1e308, false, description};
+constexpr ActionInfo plain(std::string_view name, std::string_view description, bool available = true) {
+  return {name, A::none, K::none, {}, -1e308, false, description, available};
 }
 
-constexpr std::array kActions = {
-    plain("tool.ink", "Ink pen: plain 2D strokes drawn on the view plane (annotations)."),
-    plain("tool.brush", "Region brush: paints a 2D region turned into a 3D shape; pressure scales the brush."),
-    plain("tool.eraser", "Erase brush: makes the part of a membrane under the stroke invisible."),
-    plain("tool.texture", "Texture exemplar: opens a square exemplar frame facing the view; pen strokes drawn in it become "
-                          "the exemplar of an endless 3D field of fibres (texture.synthesize grows it)."),
-    plain("tool.fill", "Container filling: a pen tap on a shape selects it as the container (a see-through window "
-                       "opens in its wall there); pen strokes then paint sub-shapes inside it with the region brush; "
-                       "fill.run fills it."),
-    plain("tool.arrow", "Arrow: a trajectory drawn from an object, sampled by drawing time."),
-    plain("tool.flow", "Flow: arrows and a line inside a container define a flow field."),
-    plain("tool.gradient", "Gradient triangle: a directional force on shapes of one category."),
-    plain("tool.cut", "Cut: a view-plane stroke hides what lies inside a narrow triangle at its end."),
-    plain("tool.cells", "Membrane cells: taps on a surface add Voronoi-like cell kernels."),
-    plain("tool.navigate", "Navigate: pointer drags move the camera instead of drawing."),
+constexpr std::array kBaseActions = {
     ActionInfo{"shape.category", A::required, K::choice, kCategories, -1e308, false,
-               "Sets the category of the shape being made (and of the selected one)."},
+               "Sets the category of the shape being made."},
     plain("shape.commit", "Finishes the shape being sketched and builds its 3D geometry."),
     ActionInfo{"shape.import", A::required, K::text, {}, -1e308, false,
                "Imports a glTF/GLB mesh as a shape of the current category, centred on the camera target; the value "
                "is a path, or a name under content/assets/ (e.g. \"bacterium.glb\")."},
-    plain("shape.select", "Selects the shape under the last pointer position, or clears the selection when there is none."),
-    ActionInfo{"texture.color", A::required, K::text, {}, -1e308, false,
-               "Colour of the next exemplar strokes: a palette name (ink, collagen, elastin, reticular, muscle, nerve) or "
-               "\"r g b\", linear, each in [0, 1]."},
-    plain("texture.synthesize", "Grows the exemplar being sketched into an endless 3D field of fibres (2D synthesis, 3D "
-                                "lift, layers in depth) and dolly-zooms from the sketching view into it."),
-    ActionInfo{"texture.k", A::required, K::number, {}, 1.0, false,
-               "Sets k, the size of the synthesis domain in exemplar frames along each side (default 4), of the "
-               "latest fibre field."},
-    plain("fill.run", "Fills the selected container with clones of the sub-shapes inside it (paper 4.2)."),
+    plain("shape.select", "Selects the shape under the last pointer position, or clears the selection when there is none.",
+          false),
     plain("edit.undo", "Undoes the last scene command."),
     plain("edit.redo", "Redoes the last undone scene command."),
     plain("edit.clear", "Removes every element of the scene (undoable)."),
@@ -61,9 +40,9 @@ constexpr std::array kActions = {
     plain("timeline.toggle", "Play if paused, pause if playing."),
     ActionInfo{"timeline.seek", A::required, K::number, {}, 0.0, false,
                "Moves the story time to the value, in seconds (>= 0)."},
-    plain("timeline.add_event", "Adds a story event at the current time, recording every element's state."),
+    plain("timeline.add_event", "Adds a story event at the current time, recording every element's state.", false),
     plain("mode.create", "Switches to creation mode (editing; periodic animations keep running)."),
-    plain("mode.play", "Switches to play mode (the story plays, editing is off)."),
+    plain("mode.play", "Switches to play mode and plays: editing is off, pointer drags navigate."),
     plain("camera.reset", "Returns the camera to the scene's home view."),
     ActionInfo{"camera.preset", A::required, K::choice, kPresets, -1e308, false,
                "Moves the camera to a preset view."},
@@ -81,8 +60,8 @@ constexpr std::array kActions = {
     ActionInfo{"scene.load", A::optional, K::text, {}, -1e308, false,
                "Loads a scene document; the value is a path (default: the current document)."},
     ActionInfo{"kiosk.scenario", A::required, K::text, {}, -1e308, false,
-               "Loads the named preset scenario from content/."},
-    plain("kiosk.attract", "Enters the kiosk's attract loop (as after the idle timeout)."),
+               "Loads the named preset scenario from content/.", false},
+    plain("kiosk.attract", "Enters the kiosk's attract loop (as after the idle timeout).", false),
 };
 
 std::string join_choices(std::span<const std::string_view> choices) {
@@ -97,13 +76,30 @@ std::string join_choices(std::span<const std::string_view> choices) {
 
 }  // namespace
 
-const ActionInfo* find_action(std::string_view name) {
-  for (const ActionInfo& a : kActions)
+ActionRegistry::ActionRegistry(std::span<const ActionInfo> actions) {
+  for (const ActionInfo& a : actions) add(a);
+}
+
+void ActionRegistry::add(const ActionInfo& action) {
+  if (action.name.empty() || find(action.name))
+    throw std::invalid_argument("action registry: duplicate or empty action name '" + std::string(action.name) + "'");
+  m_actions.push_back(action);
+}
+
+void ActionRegistry::add_named(std::string name, const ActionInfo& action) {
+  m_names.push_back(std::move(name));
+  ActionInfo a = action;
+  a.name = m_names.back();
+  add(a);
+}
+
+const ActionInfo* ActionRegistry::find(std::string_view name) const {
+  for (const ActionInfo& a : m_actions)
     if (a.name == name) return &a;
   return nullptr;
 }
 
-std::span<const ActionInfo> all_actions() { return kActions; }
+std::span<const ActionInfo> base_actions() { return kBaseActions; }
 
 const char* to_string(ActionValueKind kind) {
   switch (kind) {
@@ -112,6 +108,7 @@ const char* to_string(ActionValueKind kind) {
     case K::choice: return "choice";
     case K::number: return "number";
     case K::number_pair: return "number pair";
+    case K::color: return "colour";
   }
   return "?";
 }
@@ -125,19 +122,41 @@ std::string describe_value(const ActionInfo& info) {
       if (info.number_min <= -1e308) return "a number";
       return std::string("a number ") + (info.min_exclusive ? "> " : ">= ") + format_double(info.number_min);
     case K::number_pair: return "two numbers \"dx dy\"";
+    case K::color: return "one of " + join_choices(info.choices) + " or \"r g b\" in [0, 1]";
   }
   return "?";
 }
 
 std::expected<std::string, std::string> validate_action_value(const ActionInfo& info,
                                                               std::string_view value) {
+  auto v = parse_action_value(info, value);
+  if (!v) return std::unexpected(std::move(v.error()));
+  return std::move(v->text);
+}
+
+std::expected<ActionValue, std::string> parse_action_value(const ActionInfo& info, std::string_view value) {
+  ActionValue out;
   if (value.empty()) {
     if (info.arity == A::required) return std::unexpected(std::string("a value is required"));
-    return std::string();
+    return out;
   }
   if (info.arity == A::none) return std::unexpected(std::string("takes no value"));
   if (value.size() > kMaxActionValue)
     return std::unexpected("value is longer than " + std::to_string(kMaxActionValue) + " bytes");
+
+  // Two or three space-separated finite numbers (pairs and colours).
+  auto numbers = [&](std::size_t n, double* out_values) {
+    std::string_view rest = value;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t space = i + 1 < n ? rest.find(' ') : rest.size();
+      if (space == std::string_view::npos) return false;
+      const auto v = parse_finite_number(rest.substr(0, space));
+      if (!v) return false;
+      out_values[i] = *v;
+      rest = space < rest.size() ? rest.substr(space + 1) : std::string_view{};
+    }
+    return true;
+  };
 
   switch (info.kind) {
     case K::none:
@@ -148,10 +167,14 @@ std::expected<std::string, std::string> validate_action_value(const ActionInfo& 
                       [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
         return std::unexpected(std::string("value contains control characters"));
       if (!is_valid_utf8(value)) return std::unexpected(std::string("value is not valid UTF-8"));
-      return std::string(value);
+      out.text = value;
+      return out;
     case K::choice:
       for (std::string_view c : info.choices)
-        if (c == value) return std::string(value);
+        if (c == value) {
+          out.text = value;
+          return out;
+        }
       return std::unexpected(quoted_excerpt(value) + " is not one of " + join_choices(info.choices));
     case K::number: {
       const auto v = parse_finite_number(value);
@@ -161,16 +184,33 @@ std::expected<std::string, std::string> validate_action_value(const ActionInfo& 
         return std::unexpected(format_double(*v) + " must be " +
                                (info.min_exclusive ? "> " : ">= ") +
                                format_double(info.number_min));
-      return format_double(*v);
+      out.number = *v;
+      out.text = format_double(*v);
+      return out;
     }
     case K::number_pair: {
-      const std::size_t space = value.find(' ');
-      if (space == std::string_view::npos)
+      if (value.find(' ') == std::string_view::npos)
         return std::unexpected(quoted_excerpt(value) + " is not two numbers \"dx dy\"");
-      const auto a = parse_finite_number(value.substr(0, space));
-      const auto b = parse_finite_number(value.substr(space + 1));
-      if (!a || !b) return std::unexpected(quoted_excerpt(value) + " is not two finite numbers \"dx dy\"");
-      return format_double(*a) + " " + format_double(*b);
+      double v[2];
+      if (!numbers(2, v)) return std::unexpected(quoted_excerpt(value) + " is not two finite numbers \"dx dy\"");
+      out.pair = {v[0], v[1]};
+      out.text = format_double(v[0]) + " " + format_double(v[1]);
+      return out;
+    }
+    case K::color: {
+      for (std::string_view c : info.choices)
+        if (c == value) {
+          out.text = value;
+          return out;
+        }
+      double v[3];
+      if (!numbers(3, v) || std::any_of(v, v + 3, [](double x) { return x < 0.0 || x > 1.0; }))
+        return std::unexpected(quoted_excerpt(value) + " is not one of " + join_choices(info.choices) +
+                               " nor \"r g b\" with each in [0, 1]");
+      out.color = {float(v[0]), float(v[1]), float(v[2])};
+      out.color_is_rgb = true;
+      out.text = format_double(v[0]) + " " + format_double(v[1]) + " " + format_double(v[2]);
+      return out;
     }
   }
   return std::unexpected(std::string("unknown value kind"));

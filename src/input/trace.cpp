@@ -167,13 +167,13 @@ InputEvent parse_pointer(const json& obj, double t, PointerSource source,
   return e;
 }
 
-InputEvent parse_action(const json& obj, double t) {
+InputEvent parse_action(const json& obj, double t, const ActionRegistry& actions) {
   check_fields(obj, {"t", "type", "name", "value"}, "an action");
   ActionEvent a;
   a.time = t;
   require(obj, "name");
   a.name = get_string(obj, "name");
-  const ActionInfo* info = find_action(a.name);
+  const ActionInfo* info = actions.find(a.name);
   if (!info) throw FieldError{"name", quoted_excerpt(a.name) + " is not a known action (docs/actions.md)"};
   if (!obj.contains("value")) {
     if (info->arity == ActionArity::required)
@@ -204,7 +204,7 @@ InputEvent parse_event(const json& obj, TraceValidator& validator) {
   const std::string& type = get_string(obj, "type");
   InputEvent e;
   if (type == "action") {
-    e = parse_action(obj, t);
+    e = parse_action(obj, t, validator.actions());
   } else if (auto source = source_from(type)) {
     e = parse_pointer(obj, t, *source, validator);
   } else {
@@ -217,6 +217,7 @@ InputEvent parse_event(const json& obj, TraceValidator& validator) {
 // The streaming reader's state. nlohmann calls back for every token with its depth:
 // top-level keys at 1, the events array's elements at 2, their fields at 3.
 struct Reader {
+  explicit Reader(const ActionRegistry& actions) : validator(actions) {}
   std::string file;
   TraceValidator validator;
   std::vector<InputEvent> events;
@@ -352,8 +353,9 @@ std::string file_label(std::string_view name) { return name.empty() ? "trace" : 
 
 }  // namespace
 
-std::expected<Trace, TraceError> parse_trace(std::string_view text, std::string_view file_name) {
-  Reader reader;
+std::expected<Trace, TraceError> parse_trace(std::string_view text, std::string_view file_name,
+                                             const ActionRegistry& actions) {
+  Reader reader(actions);
   reader.file = file_label(file_name);
   if (text.size() > kMaxTraceBytes)
     return std::unexpected(TraceError{reader.file, -1, "",
@@ -397,14 +399,14 @@ std::expected<Trace, TraceError> parse_trace(std::string_view text, std::string_
   return trace;
 }
 
-std::expected<Trace, TraceError> load_trace(const std::filesystem::path& path) {
+std::expected<Trace, TraceError> load_trace(const std::filesystem::path& path, const ActionRegistry& actions) {
   const std::string label = file_label(path.filename().string());
   auto fail = [&](std::string reason) {
     return std::unexpected(TraceError{label, -1, "", std::move(reason)});
   };
   auto text = read_file_capped(path, kMaxTraceBytes);
   if (!text) return fail(std::move(text.error()));
-  return parse_trace(*text, label);
+  return parse_trace(*text, label, actions);
 }
 
 namespace {
@@ -416,7 +418,7 @@ std::string json_string(std::string_view s) {
 
 }  // namespace
 
-std::string serialize_event(const InputEvent& event, bool hover) {
+std::string serialize_event(const InputEvent& event, const ActionRegistry& actions, bool hover) {
   std::string out = "{\"t\":" + format_double(event_time(event));
   if (const auto* p = std::get_if<PointerEvent>(&event)) {
     out += ",\"type\":\"";
@@ -434,7 +436,7 @@ std::string serialize_event(const InputEvent& event, bool hover) {
     const auto& a = std::get<ActionEvent>(event);
     out += ",\"type\":\"action\",\"name\":" + json_string(a.name);
     if (!a.value.empty()) {
-      const ActionInfo* info = find_action(a.name);
+      const ActionInfo* info = actions.find(a.name);
       const auto number = parse_finite_number(a.value);
       if (info && info->kind == ActionValueKind::number && number)
         out += ",\"value\":" + format_double(*number);
@@ -454,7 +456,7 @@ std::string serialize_trace_header(const Trace& trace) {
 
 std::string serialize_trace_footer(bool has_events) { return has_events ? "\n]}\n" : "]}\n"; }
 
-std::string serialize_trace(const Trace& trace) {
+std::string serialize_trace(const Trace& trace, const ActionRegistry& actions) {
   std::string out = serialize_trace_header(trace);
   // Which contacts are down decides whether a move is written as "move" or "hover".
   std::set<std::int32_t> down;
@@ -467,7 +469,7 @@ std::string serialize_trace(const Trace& trace) {
       if (p->phase == PointerPhase::up || p->phase == PointerPhase::cancel) down.erase(p->id);
     }
     out += i ? ",\n" : "\n";
-    out += serialize_event(e, hover);
+    out += serialize_event(e, actions, hover);
   }
   out += serialize_trace_footer(!trace.events.empty());
   return out;
@@ -524,8 +526,8 @@ std::expected<void, std::string> save_text_atomic(const std::filesystem::path& p
 }
 
 std::expected<void, std::string> save_trace_atomic(const std::filesystem::path& path,
-                                                   const Trace& trace) {
-  return save_text_atomic(path, serialize_trace(trace));
+                                                   const Trace& trace, const ActionRegistry& actions) {
+  return save_text_atomic(path, serialize_trace(trace, actions));
 }
 
 }  // namespace bs

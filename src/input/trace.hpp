@@ -23,6 +23,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "input/actions.hpp"
 #include "input/pointer_event.hpp"
 
 namespace bs {
@@ -49,20 +50,22 @@ struct TraceError {
   std::string message() const;
 };
 
-std::expected<Trace, TraceError> load_trace(const std::filesystem::path& path);
-std::expected<Trace, TraceError> parse_trace(std::string_view text,
-                                             std::string_view file_name_for_messages);
+// Actions are checked against (and numbers written according to) `actions`: the
+// application's vocabulary, edit/action_vocabulary.hpp.
+std::expected<Trace, TraceError> load_trace(const std::filesystem::path& path, const ActionRegistry& actions);
+std::expected<Trace, TraceError> parse_trace(std::string_view text, std::string_view file_name_for_messages,
+                                             const ActionRegistry& actions);
 
 // One event per line, fields in a fixed order, defaults left out, numbers in their
 // shortest exact spelling: serialize -> parse gives back the same Trace. Events are
 // written as given; a Trace that would not validate gives a file that load_trace refuses
 // (TraceRecorder only ever holds valid events).
-std::string serialize_trace(const Trace& trace);
+std::string serialize_trace(const Trace& trace, const ActionRegistry& actions);
 
 // Writes serialize_trace(trace) to a temporary file in the same directory, fsyncs it and
 // renames it over `path`, so `path` always holds either the old file or the whole new one.
 std::expected<void, std::string> save_trace_atomic(const std::filesystem::path& path,
-                                                   const Trace& trace);
+                                                   const Trace& trace, const ActionRegistry& actions);
 // The same for text already serialized (TraceRecorder keeps its events as text).
 std::expected<void, std::string> save_text_atomic(const std::filesystem::path& path,
                                                   std::string_view text);
@@ -70,7 +73,7 @@ std::expected<void, std::string> save_text_atomic(const std::filesystem::path& p
 // Serialized form of one event (one line, no trailing comma or newline), as it appears in
 // serialize_trace's events array. `hover`: the event is a pen or mouse move while that
 // contact is not down, written as phase "hover".
-std::string serialize_event(const InputEvent& event, bool hover = false);
+std::string serialize_event(const InputEvent& event, const ActionRegistry& actions, bool hover = false);
 // The text before the first event and after the last one, so that
 // header + event lines joined by ",\n" + footer == serialize_trace.
 std::string serialize_trace_header(const Trace& trace);

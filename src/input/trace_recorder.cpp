@@ -20,8 +20,8 @@ constexpr std::size_t kFrameBytes = 256;
 }  // namespace
 
 TraceRecorder::TraceRecorder(std::filesystem::path path, glm::ivec2 view, std::uint64_t seed,
-                             TraceRecorderSettings settings)
-    : m_path(std::move(path)), m_settings(settings) {
+                             const ActionRegistry& actions, TraceRecorderSettings settings)
+    : m_path(std::move(path)), m_settings(settings), m_validator(actions) {
   m_trace.view = view;
   m_trace.seed = seed;
 }
@@ -76,7 +76,7 @@ bool TraceRecorder::record(InputEvent event) {
     drop("field \"" + issue->field + "\": " + issue->reason);
     return false;
   }
-  std::string line = serialize_event(event, hover);
+  std::string line = serialize_event(event, m_validator.actions(), hover);
   const std::size_t bytes = m_body.size() + 2 + line.size() + kFrameBytes;
   if (m_trace.events.size() >= kMaxTraceEvents || bytes > kMaxTraceBytes) {
     m_full = true;

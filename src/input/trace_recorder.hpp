@@ -29,7 +29,8 @@ struct TraceRecorderSettings {
 
 class TraceRecorder {
 public:
-  TraceRecorder(std::filesystem::path path, glm::ivec2 view, std::uint64_t seed,
+  // Events are checked against `actions`, which must outlive the recorder.
+  TraceRecorder(std::filesystem::path path, glm::ivec2 view, std::uint64_t seed, const ActionRegistry& actions,
                 TraceRecorderSettings settings = {});
   // Saves what was recorded since the last flush; a failure is logged (a destructor
   // cannot report it), so call flush() yourself where the outcome matters.

@@ -84,7 +84,7 @@ std::optional<TraceIssue> TraceValidator::accept(InputEvent& event) {
     if (p->phase == PointerPhase::up || p->phase == PointerPhase::cancel) m_down.erase(p->id);
   } else {
     auto& a = std::get<ActionEvent>(event);
-    const ActionInfo* info = find_action(a.name);
+    const ActionInfo* info = m_actions->find(a.name);
     if (!info) return TraceIssue{"name", quoted_excerpt(a.name) + " is not a known action (docs/actions.md)"};
     auto value = validate_action_value(*info, a.value);
     if (!value) return TraceIssue{"value", a.name + ": " + value.error()};

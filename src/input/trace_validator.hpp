@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "input/actions.hpp"
 #include "input/pointer_event.hpp"
 
 namespace bs {
@@ -24,6 +25,10 @@ struct TraceIssue {
 
 class TraceValidator {
 public:
+  // Actions are checked against `actions` (edit/action_vocabulary.hpp), which must outlive
+  // the validator.
+  explicit TraceValidator(const ActionRegistry& actions) : m_actions(&actions) {}
+
   // Checks `event`; when it is acceptable, canonicalises an action's value in place,
   // updates the contact state and returns nullopt. A refused event changes nothing.
   std::optional<TraceIssue> accept(InputEvent& event);
@@ -31,6 +36,7 @@ public:
   // The source of contact `id` when it is down.
   std::optional<PointerSource> down_source(std::int32_t id) const;
   double last_time() const { return m_last_time; }
+  const ActionRegistry& actions() const { return *m_actions; }
   std::size_t contacts_down() const { return m_down.size(); }
 
   // Shared by the parser, which checks the JSON doubles before they are narrowed.
@@ -41,6 +47,7 @@ public:
 private:
   std::optional<TraceIssue> check_pointer(const PointerEvent& e) const;
 
+  const ActionRegistry* m_actions;
   double m_last_time = 0.0;
   std::map<std::int32_t, PointerSource> m_down;  // ordered: no hash-order effects
 };

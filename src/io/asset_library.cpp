@@ -2,6 +2,7 @@
 
 #include <glm/common.hpp>
 
+#include "core/log.hpp"
 #include "core/paths.hpp"
 #include "io/gltf_import.hpp"
 #include "io/scene_export.hpp"
@@ -35,6 +36,35 @@ std::expected<const TriMesh*, std::string> AssetLibrary::get(const std::filesyst
   const glm::vec3 centre = 0.5f * (lo + hi);
   for (auto& p : merged.positions) p -= centre;
   return &(m_meshes[key] = std::move(merged));
+}
+
+void ImportedMeshes::sync(const std::vector<Shape>& shapes, AssetLibrary& assets) {
+  std::map<std::uint32_t, Entry> next;
+  for (const auto& shape : shapes) {
+    if (shape.asset.empty()) continue;
+    if (auto it = m_entries.find(shape.id); it != m_entries.end() && it->second.shape_revision == shape.revision) {
+      next[shape.id] = std::move(it->second);
+      continue;
+    }
+    // Files were checked when imported; one that has since gone bad leaves the shape empty.
+    auto mesh = assets.get(shape.asset);
+    if (!mesh) {
+      log::error("imported shape " + std::to_string(shape.id) + ": " + mesh.error());
+      continue;
+    }
+    next[shape.id] = Entry{shape.revision, m_next_revision++, translated(**mesh, shape.asset_offset)};
+  }
+  m_entries = std::move(next);
+}
+
+const TriMesh* ImportedMeshes::mesh(std::uint32_t id) const {
+  auto it = m_entries.find(id);
+  return it == m_entries.end() ? nullptr : &it->second.mesh;
+}
+
+std::uint64_t ImportedMeshes::mesh_revision(std::uint32_t id) const {
+  auto it = m_entries.find(id);
+  return it == m_entries.end() ? 0 : it->second.mesh_revision;
 }
 
 TriMesh translated(const TriMesh& mesh, glm::vec3 offset) {

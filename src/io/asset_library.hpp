@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "mesh/tri_mesh.hpp"
+#include "model/shape.hpp"
 
 namespace bs {
 
@@ -23,6 +25,28 @@ public:
 
 private:
   std::map<std::string, TriMesh> m_meshes;
+};
+
+// The meshes of the document's imported shapes (Shape::asset), placed at their offsets:
+// derived from the shapes like the painted ones' meshes, kept by (id, revision). Revisions
+// count from 2^48 so that they never meet the GeometryService's mesh revisions (both feed
+// one renderer cache keyed by shape id and mesh revision).
+class ImportedMeshes {
+public:
+  // Brings the meshes up to date with `shapes`; a file that has gone bad since it was
+  // imported leaves its shape without a mesh (logged).
+  void sync(const std::vector<Shape>& shapes, AssetLibrary& assets);
+  const TriMesh* mesh(std::uint32_t id) const;
+  std::uint64_t mesh_revision(std::uint32_t id) const;  // 0: none
+
+private:
+  struct Entry {
+    std::uint64_t shape_revision = 0;
+    std::uint64_t mesh_revision = 0;
+    TriMesh mesh;
+  };
+  std::map<std::uint32_t, Entry> m_entries;
+  std::uint64_t m_next_revision = 1ull << 48;
 };
 
 // `mesh` moved by `offset` (positions only; normals are unchanged by a translation).

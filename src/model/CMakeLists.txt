@@ -1,6 +1,7 @@
 # The document as plain data: shapes and categories, fibre fields, container fillings, ink,
 # the camera. No threads, no files, no JSON: everything above reads and edits these values.
 add_library(bs_model
+  document.cpp
   shape.cpp
   camera.cpp
   fibre_field.cpp

@@ -15,7 +15,8 @@ struct ContainerFill {
   std::uint32_t container = 0;            // shape id of the container
   std::vector<std::uint32_t> elements;    // shape ids of the exemplar sub-shapes, inside it
   std::uint64_t seed = 1;
-  std::uint64_t revision = 0;             // bumped on every change of this fill's input
+  std::uint64_t revision = 0;             // stamped when this fill's input changes (model/document.hpp)
+  bool operator==(const ContainerFill&) const = default;
 };
 
 // One synthesized clone: the mesh of shape `source` drawn with `model` (mesh units to world).

@@ -27,7 +27,8 @@ struct FibreField {
   // The person asked for the field (texture.synthesize): it is shown synthesized and lifted.
   // Before that only the exemplar strokes are shown, flat in their frame.
   bool synthesized = false;
-  std::uint64_t revision = 0;  // bumped on every change of this field's input
+  std::uint64_t revision = 0;  // stamped when this field's input changes (model/document.hpp)
+  bool operator==(const FibreField&) const = default;
 
   float effective_depth() const;   // depth, or the frame's larger side
   glm::vec3 depth_axis() const;    // unit, away from the viewer who sketched it

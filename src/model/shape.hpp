@@ -35,11 +35,13 @@ struct PlaneFrame {
   glm::vec3 y_axis{0.0f, -1.0f, 0.0f};
   glm::vec3 to_world(glm::vec2 uv) const { return origin + uv.x * x_axis + uv.y * y_axis; }
   glm::vec3 normal() const;  // toward the viewer who painted it
+  bool operator==(const PlaneFrame&) const = default;
 };
 
 struct ShapePart {
   PlaneFrame frame;
   BrushRegion region;  // stamps in plane coordinates, world units
+  bool operator==(const ShapePart&) const = default;
 };
 
 struct Shape {
@@ -51,7 +53,8 @@ struct Shape {
   // and where its centre was placed. Empty for painted shapes.
   std::string asset;
   glm::vec3 asset_offset{0.0f};
-  std::uint64_t revision = 0;  // bumped on every change of this shape's input
+  std::uint64_t revision = 0;  // stamped when this shape's input changes (model/document.hpp)
+  bool operator==(const Shape&) const = default;
 };
 
 }  // namespace bs

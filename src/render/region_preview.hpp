@@ -13,7 +13,7 @@
 // painting) are drawn onto it; any other change (undo, commit, new size) redraws it.
 //
 // Units: stamp centres and radii in view-height units (u = x_norm * aspect, v = y_norm,
-// origin top left), as BrushTool records them. Non-finite stamps and radii <= 0 are
+// origin top left), as RegionBrush records them. Non-finite stamps and radii <= 0 are
 // skipped. GL objects: render thread only, context current.
 #include <cstddef>
 #include <expected>

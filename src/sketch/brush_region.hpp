@@ -20,6 +20,7 @@ struct BrushStamp {
   glm::vec2 center{0.0f};
   float radius = 0.0f;
   bool erase = false;
+  bool operator==(const BrushStamp&) const = default;
 };
 
 // Axis-aligned box; lo > hi (the default) means empty.
@@ -65,6 +66,8 @@ public:
   // Union of the paint stamps' discs (erase stamps can only shrink the region).
   const RegionBounds& bounds() const { return m_bounds; }
   std::size_t dropped_count() const { return m_dropped; }
+  // Same stamps in the same order (bounds and counts follow from them).
+  bool operator==(const BrushRegion& o) const { return m_stamps == o.m_stamps; }
 
 private:
   std::vector<BrushStamp> m_stamps;

@@ -13,6 +13,7 @@ struct StrokeSample {
   glm::vec2 pos{0.0f};    // normalised view coordinates, [0,1]^2, origin top left
   float pressure = 1.0f;  // [0,1]
   double time = 0.0;      // seconds on the simulation clock
+  bool operator==(const StrokeSample&) const = default;
 };
 
 struct Stroke {
@@ -21,6 +22,7 @@ struct Stroke {
   // Full width at pressure 1, as a fraction of the view height (so ink keeps its look
   // when the window is resized).
   float width = 0.006f;
+  bool operator==(const Stroke&) const = default;
 };
 
 }  // namespace bs

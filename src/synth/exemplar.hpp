@@ -19,6 +19,7 @@ struct ExemplarStroke {
   std::vector<glm::vec2> points;               // polyline, >= 1 point
   glm::vec4 color{0.09f, 0.08f, 0.07f, 1.0f};  // linear RGBA
   float width = 1.0f;                          // full width, exemplar units
+  bool operator==(const ExemplarStroke&) const = default;
 };
 
 struct Exemplar {
@@ -26,6 +27,7 @@ struct Exemplar {
   // The sketched sample region. Density statistics are per unit area of this frame, and
   // synthesis keeps it in place at the centre of the output domain.
   glm::vec2 frame_min{0.0f}, frame_max{1.0f};
+  bool operator==(const Exemplar&) const = default;
 };
 
 struct SynthStroke {

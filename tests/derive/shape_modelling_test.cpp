@@ -1,4 +1,4 @@
-// End to end: pointer events -> BrushTool -> place_region -> build_shape_field ->
+// End to end: pointer events -> RegionBrush -> place_region -> build_shape_field ->
 // polygonize, measured on the mesh with checks written independently of the code under
 // test (tests/util/mesh_checks.hpp).
 #include <algorithm>
@@ -262,7 +262,7 @@ TEST(ShapeModelling, DegenerateInputHasADefinedOutcome) {
     const TriMesh m = test::mesh_shape(shape, 0.0f, &sf);
     ASSERT_EQ(sf.field.primitives().size(), 1u);
     EXPECT_EQ(sf.field.primitives()[0].kind, Primitive::Kind::point);
-    EXPECT_NEAR(sf.field.primitives()[0].ra, 0.03 * BrushTool::kMinPressureScale * s, 1e-3);
+    EXPECT_NEAR(sf.field.primitives()[0].ra, 0.03 * RegionBrush::kMinPressureScale * s, 1e-3);
     expect_closed(m);
     EXPECT_EQ(test::component_count(m), 1u);
   }

@@ -1,9 +1,14 @@
-# The editor: tools, undo, camera actions; the brush tool and region placement.
+# The editor: tools and the tool table, the action vocabulary, undo, camera actions; the
+# region brush and region placement.
 add_executable(test_edit
   editor_test.cpp
   editor_distributions_test.cpp
-  brush_tool_test.cpp
+  action_vocabulary_test.cpp
+  tool_table_test.cpp
+  navigation_test.cpp
+  region_brush_test.cpp
   shape_placement_test.cpp
 )
 target_link_libraries(test_edit PRIVATE bs_edit bs_test_util GTest::gtest_main)
+target_compile_definitions(test_edit PRIVATE BIOSKETCH_DOCS="${CMAKE_SOURCE_DIR}/docs")
 gtest_discover_tests(test_edit DISCOVERY_TIMEOUT 60)

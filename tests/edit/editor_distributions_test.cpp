@@ -9,6 +9,8 @@
 
 #include "implicit/scalis_kernel.hpp"
 #include "edit/editor.hpp"
+#include "edit/tools/fill_tool.hpp"
+#include "edit/tools/texture_tool.hpp"
 #include "derive/fill_service.hpp"
 #include "derive/geometry_service.hpp"
 
@@ -53,7 +55,7 @@ void sketch_fibres(Editor& ed) {
 TEST(TextureTool, StrokesInTheFrameBecomeTheExemplar) {
   Editor ed;
   ASSERT_TRUE(act(ed, "tool.texture"));
-  ASSERT_TRUE(ed.texture_frame().has_value());
+  ASSERT_TRUE(ed.find_tool<TextureTool>()->frame().has_value());
   ASSERT_TRUE(act(ed, "texture.color", "collagen"));
   sketch_fibres(ed);
   stroke(ed, {0.05f, 0.1f}, {0.2f, 0.1f});  // starts outside the frame: not part of it
@@ -62,7 +64,7 @@ TEST(TextureTool, StrokesInTheFrameBecomeTheExemplar) {
   EXPECT_FALSE(f.synthesized);
   ASSERT_EQ(f.exemplar.strokes.size(), 7u);
   EXPECT_TRUE(ed.document().ink.empty()) << "texture strokes are not ink";
-  const TextureFrame& frame = *ed.texture_frame();
+  const TextureFrame& frame = *ed.find_tool<TextureTool>()->frame();
   for (const auto& s : f.exemplar.strokes) {
     EXPECT_GT(s.color.r, s.color.b) << "collagen is pink";
     EXPECT_GT(s.width, 0.0f);
@@ -82,13 +84,13 @@ TEST(TextureTool, SynthesisGrowsTheFieldAndDollyZoomsKeepingTheFrameSize) {
   ed.set_view_aspect(1.6f);
   act(ed, "tool.texture");
   sketch_fibres(ed);
-  const TextureFrame frame = *ed.texture_frame();
+  const TextureFrame frame = *ed.find_tool<TextureTool>()->frame();
   const glm::vec3 corner = frame.plane.to_world(frame.max);
   const glm::vec3 before = ed.camera().project(corner);
   ASSERT_TRUE(act(ed, "texture.synthesize"));
   double now = 1.0;
-  run_steps(ed, now, Editor::kDollySeconds + 0.2);
-  EXPECT_NEAR(ed.camera().fov_y, Editor::kExploreFov, 1e-4f);
+  run_steps(ed, now, TextureTool::kDollySeconds + 0.2);
+  EXPECT_NEAR(ed.camera().fov_y, TextureTool::kExploreFov, 1e-4f);
   EXPECT_LT(ed.camera().distance, 80.0f) << "the camera moved in";
   const glm::vec3 after = ed.camera().project(corner);
   EXPECT_NEAR(after.x, before.x, 1e-3f) << "the sketch plane keeps its size on screen";
@@ -145,7 +147,7 @@ TEST(TextureTool, BadValuesAndMissingExemplarChangeNothing) {
   ed.apply(pen(PointerPhase::up, {0.5f, nan}));
   EXPECT_TRUE(ed.document().fibres.empty());
   EXPECT_TRUE(act(ed, "texture.color", "0.2 0.4 0.6"));
-  EXPECT_FLOAT_EQ(ed.texture_color().g, 0.4f);
+  EXPECT_FLOAT_EQ(ed.find_tool<TextureTool>()->color().g, 0.4f);
 }
 
 TEST(Camera, ZoomingPastTheNearestDistanceFliesForward) {
@@ -189,9 +191,9 @@ TEST(FillTool, TapPicksTheContainerAndFillRunClonesTheCellsInside) {
   act(ed, "tool.fill");
   stroke(ed, {0.75f, 0.5f}, {0.75f, 0.5f}, 2);  // a tap on the vessel
   const std::uint32_t vessel = ed.document().shapes[0].id;
-  ASSERT_EQ(ed.fill_container(), vessel);
+  ASSERT_EQ(ed.find_tool<FillTool>()->container(), vessel);
   // The tap opened a see-through window on the vessel's wall under the pen.
-  const glm::vec4 window = ed.fill_window();
+  const glm::vec4 window = ed.find_tool<FillTool>()->window();
   ASSERT_GT(window.w, 0.0f);
   const glm::vec3 tapped = ed.camera().project(glm::vec3(window));
   EXPECT_NEAR(tapped.x, 0.75f, 1e-3f);
@@ -228,7 +230,7 @@ TEST(FillTool, PenStrokesAfterThePickPaintSubShapesInside) {
   paint_vessel(ed, now);
   act(ed, "tool.fill");
   stroke(ed, {0.5f, 0.5f}, {0.5f, 0.5f}, 2);
-  ASSERT_NE(ed.fill_container(), 0u);
+  ASSERT_NE(ed.find_tool<FillTool>()->container(), 0u);
   act(ed, "shape.category", "white_cell");
   stroke(ed, {0.4f, 0.5f}, {0.404f, 0.5f}, 4, 0.5f);
   run_steps(ed, now, 1.0);
@@ -250,7 +252,7 @@ TEST(FillTool, AnImportedShapeInsideIsClonedToo) {
   const std::uint32_t vessel = ed.document().shapes[0].id, bacterium = ed.document().shapes[1].id;
   act(ed, "tool.fill");
   stroke(ed, {0.8f, 0.5f}, {0.8f, 0.5f}, 2);
-  ASSERT_EQ(ed.fill_container(), vessel);
+  ASSERT_EQ(ed.find_tool<FillTool>()->container(), vessel);
   ASSERT_TRUE(act(ed, "fill.run"));
   run_steps(ed, now, 0.1);
   ASSERT_EQ(ed.fill_geometry().size(), 1u);

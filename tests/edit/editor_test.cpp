@@ -29,10 +29,10 @@ TEST(Editor, PenDrawsAStrokeThatCommitsOnLift) {
   Editor ed;
   ed.apply(pen(PointerPhase::down, 0.2f, 0.3f));
   ed.apply(pen(PointerPhase::move, 0.3f, 0.3f));
-  EXPECT_EQ(ed.live_strokes().size(), 1u);
+  EXPECT_EQ(ed.overlay().live_ink.size(), 1u);
   EXPECT_TRUE(ed.document().ink.empty());
   ed.apply(pen(PointerPhase::up, 0.4f, 0.3f));
-  EXPECT_TRUE(ed.live_strokes().empty());
+  EXPECT_TRUE(ed.overlay().live_ink.empty());
   ASSERT_EQ(ed.document().ink.size(), 1u);
   EXPECT_EQ(ed.document().ink[0].samples.size(), 3u);
 }
@@ -102,7 +102,7 @@ TEST(Editor, EraserEndRemovesTheStrokesItCrossesInOneUndoStep) {
 TEST(Editor, ToolsSelectAndUnavailableToolsDoNothing) {
   Editor ed;
   EXPECT_TRUE(ed.apply(ActionEvent{"tool.flow", "", 0}));
-  EXPECT_EQ(ed.tool(), Tool::flow);
+  EXPECT_EQ(ed.tool_name(), "flow");
   draw_line(ed, 0.4f);
   EXPECT_TRUE(ed.document().ink.empty());
   ed.apply(ActionEvent{"tool.ink", "", 0});
@@ -116,13 +116,13 @@ TEST(Editor, TheEraserToolCarvesARegionBeingPaintedWithoutCommittingIt) {
   ed.apply(pen(PointerPhase::down, 0.3f, 0.5f));
   for (int i = 1; i <= 20; ++i) ed.apply(pen(PointerPhase::move, 0.3f + 0.02f * i, 0.5f));
   ed.apply(pen(PointerPhase::up, 0.7f, 0.5f));
-  const auto painted = ed.brush().live_region().stamps().size();
+  const auto painted = ed.region().live_region().stamps().size();
   ed.apply(ActionEvent{"tool.eraser", "", 0});
-  EXPECT_TRUE(ed.brush().has_live_region()) << "picking the eraser must not commit the region";
+  EXPECT_TRUE(ed.region().has_live_region()) << "picking the eraser must not commit the region";
   ed.apply(pen(PointerPhase::down, 0.5f, 0.45f));
   ed.apply(pen(PointerPhase::move, 0.5f, 0.55f));
   ed.apply(pen(PointerPhase::up, 0.5f, 0.55f));
-  const auto& stamps = ed.brush().live_region().stamps();
+  const auto& stamps = ed.region().live_region().stamps();
   ASSERT_GT(stamps.size(), painted);
   EXPECT_TRUE(stamps.back().erase);
   EXPECT_TRUE(ed.document().shapes.empty());
@@ -134,14 +134,14 @@ TEST(Editor, TheEraserToolCarvesARegionBeingPaintedWithoutCommittingIt) {
 TEST(Editor, TimelinePlaysOnTheSimulationClock) {
   Editor ed;
   ed.apply(ActionEvent{"timeline.toggle", "", 0});
-  EXPECT_TRUE(ed.playing());
+  EXPECT_TRUE(ed.timeline().playing());
   for (int i = 0; i < 60; ++i) ed.step(i / 60.0, 1.0 / 60);
-  EXPECT_NEAR(ed.play_time(), 1.0, 1e-9);
+  EXPECT_NEAR(ed.timeline().time(), 1.0, 1e-9);
   EXPECT_TRUE(ed.apply(ActionEvent{"timeline.seek", "0.25", 0}));
-  EXPECT_DOUBLE_EQ(ed.play_time(), 0.25);
+  EXPECT_DOUBLE_EQ(ed.timeline().time(), 0.25);
   EXPECT_FALSE(ed.apply(ActionEvent{"timeline.seek", "soon", 0}));
   EXPECT_FALSE(ed.apply(ActionEvent{"timeline.seek", "-1", 0}));
-  EXPECT_DOUBLE_EQ(ed.play_time(), 0.25);
+  EXPECT_DOUBLE_EQ(ed.timeline().time(), 0.25);
 }
 
 TEST(Editor, SameEventsSameDocument) {

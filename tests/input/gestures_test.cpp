@@ -39,7 +39,8 @@ glm::dvec2 pair_of(const std::string& v) {
 void collect(Collected& c, const std::vector<ActionEvent>& out) {
   for (const ActionEvent& a : out) {
     // Everything emitted must be a valid action, so gestures can be recorded into traces.
-    const ActionInfo* info = find_action(a.name);
+    static const ActionRegistry vocabulary(base_actions());  // camera actions belong to no tool
+    const ActionInfo* info = vocabulary.find(a.name);
     ASSERT_NE(info, nullptr) << a.name;
     auto canonical = validate_action_value(*info, a.value);
     ASSERT_TRUE(canonical) << a.name << " " << a.value << ": " << canonical.error();

@@ -1,3 +1,4 @@
+#include "edit/action_vocabulary.hpp"
 #include "input/trace_recorder.hpp"
 
 #include <unistd.h>
@@ -38,7 +39,7 @@ TEST(TraceRecorder, RecordsWhatLoadsBackIdentically) {
   TempDir dir;
   const fs::path file = dir.path / "session.json";
   {
-    TraceRecorder rec(file, {1280, 800}, 99);
+    TraceRecorder rec(file, {1280, 800}, 99, builtin_actions());
     EXPECT_TRUE(rec.record(ActionEvent{"tool.brush", "", 0.0}));
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::move, 0.0, {0.4f, 0.4f})));  // hover
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::down, kSimStep, {0.4f, 0.4f})));
@@ -48,18 +49,18 @@ TEST(TraceRecorder, RecordsWhatLoadsBackIdentically) {
     ASSERT_TRUE(rec.flush());
     EXPECT_FALSE(rec.dirty());
     EXPECT_EQ(rec.dropped(), 0u);
-    auto back = load_trace(file);
+    auto back = load_trace(file, builtin_actions());
     ASSERT_TRUE(back) << back.error().message();
     EXPECT_EQ(back->seed, 99u);
     ASSERT_EQ(back->events.size(), 6u);
-    EXPECT_EQ(serialize_trace(*back), serialize_trace(rec.trace()));
+    EXPECT_EQ(serialize_trace(*back, builtin_actions()), serialize_trace(rec.trace(), builtin_actions()));
     EXPECT_EQ(std::get<ActionEvent>(back->events[5]).value, "2.5");  // canonical
   }
 }
 
 TEST(TraceRecorder, SanitisesAndDropsWhatWouldNotLoad) {
   TempDir dir;
-  TraceRecorder rec(dir.path / "s.json", {800, 600}, 1);
+  TraceRecorder rec(dir.path / "s.json", {800, 600}, 1, builtin_actions());
   // Dragged past the window edge: clamped, not dropped.
   EXPECT_TRUE(rec.record(pointer(PointerSource::mouse, PointerPhase::down, 0.1, {-0.2f, 1.3f})));
   EXPECT_EQ(std::get<PointerEvent>(rec.trace().events.back()).pos, glm::vec2(0.0f, 1.0f));
@@ -76,25 +77,25 @@ TEST(TraceRecorder, SanitisesAndDropsWhatWouldNotLoad) {
   EXPECT_EQ(rec.dropped(), 6u);
   EXPECT_EQ(rec.trace().events.size(), 2u);
   ASSERT_TRUE(rec.flush());
-  EXPECT_TRUE(load_trace(dir.path / "s.json"));
+  EXPECT_TRUE(load_trace(dir.path / "s.json", builtin_actions()));
 }
 
 TEST(TraceRecorder, FlushesPeriodicallyAndOnDestruction) {
   TempDir dir;
   const fs::path file = dir.path / "p.json";
   {
-    TraceRecorder rec(file, {1280, 800}, 0, TraceRecorderSettings{1.0});
+    TraceRecorder rec(file, {1280, 800}, 0, builtin_actions(), TraceRecorderSettings{1.0});
     rec.record(ActionEvent{"tool.ink", "", 0.0});
     ASSERT_TRUE(rec.maybe_flush(0.5));
     EXPECT_FALSE(fs::exists(file));  // not due yet
     ASSERT_TRUE(rec.maybe_flush(1.0));
     ASSERT_TRUE(fs::exists(file));
-    EXPECT_EQ(load_trace(file)->events.size(), 1u);
+    EXPECT_EQ(load_trace(file, builtin_actions())->events.size(), 1u);
     rec.record(ActionEvent{"edit.undo", "", 1.2});
     ASSERT_TRUE(rec.maybe_flush(1.5));  // within the interval of the last save
-    EXPECT_EQ(load_trace(file)->events.size(), 1u);
+    EXPECT_EQ(load_trace(file, builtin_actions())->events.size(), 1u);
   }
-  EXPECT_EQ(load_trace(file)->events.size(), 2u);  // the destructor saved the rest
+  EXPECT_EQ(load_trace(file, builtin_actions())->events.size(), 2u);  // the destructor saved the rest
 }
 
 TEST(TraceRecorder, ReplayOfARecordingDeliversAtTheSameSteps) {
@@ -103,7 +104,7 @@ TEST(TraceRecorder, ReplayOfARecordingDeliversAtTheSameSteps) {
   const fs::path file = dir.path / "r.json";
   std::vector<std::int64_t> live_steps;
   {
-    TraceRecorder rec(file, {1280, 800}, 3);
+    TraceRecorder rec(file, {1280, 800}, 3, builtin_actions());
     for (int k = 1; k <= 30; ++k) {
       const double t = (k - 0.3) * kSimStep;
       const auto phase = k == 1 ? PointerPhase::down : k == 30 ? PointerPhase::up : PointerPhase::move;
@@ -112,7 +113,7 @@ TEST(TraceRecorder, ReplayOfARecordingDeliversAtTheSameSteps) {
     }
     ASSERT_TRUE(rec.flush());
   }
-  auto trace = load_trace(file);
+  auto trace = load_trace(file, builtin_actions());
   ASSERT_TRUE(trace);
   TracePlayer player(*trace);
   std::vector<std::int64_t> replay_steps;

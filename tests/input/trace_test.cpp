@@ -1,3 +1,4 @@
+#include "edit/action_vocabulary.hpp"
 #include "input/trace.hpp"
 
 #include <signal.h>
@@ -33,7 +34,7 @@ std::string read_text(const fs::path& p) {
 
 // Message of a trace that must be refused.
 std::string refusal(std::string_view text) {
-  auto t = parse_trace(text, "t.json");
+  auto t = parse_trace(text, "t.json", builtin_actions());
   if (t) return "(accepted)";
   return t.error().message();
 }
@@ -86,7 +87,7 @@ void expect_same(const Trace& a, const Trace& b) {
 }
 
 TEST(Trace, ParsesTheGoodLine) {
-  auto t = load_trace(kTraces / "good_line.json");
+  auto t = load_trace(kTraces / "good_line.json", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->version, 1);
   EXPECT_EQ(t->view, glm::ivec2(1280, 800));
@@ -112,7 +113,7 @@ TEST(Trace, ParsesTheGoodLine) {
 }
 
 TEST(Trace, ParsesEveryField) {
-  auto t = load_trace(kTraces / "good_all_fields.json");
+  auto t = load_trace(kTraces / "good_all_fields.json", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->view, glm::ivec2(1920, 1080));
   EXPECT_EQ(t->seed, 18446744073709551615ull);
@@ -147,14 +148,14 @@ TEST(Trace, DocumentationExampleParses) {
   ASSERT_NE(start, std::string::npos);
   const std::size_t end = doc.find("```", start + 8);
   ASSERT_NE(end, std::string::npos);
-  auto t = parse_trace(std::string_view(doc).substr(start + 8, end - start - 8), "trace-format.md");
+  auto t = parse_trace(std::string_view(doc).substr(start + 8, end - start - 8), "trace-format.md", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->seed, 42u);
   EXPECT_EQ(t->events.size(), 10u);
 }
 
 TEST(Trace, SeedIsOptional) {
-  auto t = parse_trace(with_events(""), "t.json");
+  auto t = parse_trace(with_events(""), "t.json", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->seed, 0u);
   EXPECT_TRUE(t->events.empty());
@@ -201,7 +202,7 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
   }
   for (const std::string& name : on_disk) {
     ASSERT_TRUE(expected.count(name)) << name << " has no expected message in this test";
-    auto t = load_trace(kTraces / name);
+    auto t = load_trace(kTraces / name, builtin_actions());
     ASSERT_FALSE(t) << name << " was accepted";
     EXPECT_EQ(t.error().message(), expected.at(name));
     EXPECT_EQ(t.error().file, name);
@@ -210,12 +211,12 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
 }
 
 TEST(Trace, ErrorFieldsAreStructured) {
-  auto t = load_trace(kTraces / "bad_x_range.json");
+  auto t = load_trace(kTraces / "bad_x_range.json", builtin_actions());
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().event_index, 3);
   EXPECT_EQ(t.error().field, "x");
   EXPECT_EQ(t.error().reason, "1.7 is outside [0,1]");
-  auto v = load_trace(kTraces / "bad_version.json");
+  auto v = load_trace(kTraces / "bad_version.json", builtin_actions());
   ASSERT_FALSE(v);
   EXPECT_EQ(v.error().event_index, -1);
 }
@@ -358,30 +359,30 @@ TEST(Trace, RefusesHugeInput) {
   const fs::path big = dir.path() / "big.json";
   { std::ofstream(big) << "{"; }
   fs::resize_file(big, kMaxTraceBytes + 4096);  // sparse: cheap to make
-  auto t = load_trace(big);
+  auto t = load_trace(big, builtin_actions());
   ASSERT_FALSE(t);
   EXPECT_EQ(t.error().message(), "big.json: the file is 67112960 bytes, more than the 64 MiB limit");
 }
 
 TEST(Trace, RefusesUnreadableFiles) {
-  auto missing = load_trace("/nonexistent/dir/none.json");
+  auto missing = load_trace("/nonexistent/dir/none.json", builtin_actions());
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().message(),
             "none.json: cannot read /nonexistent/dir/none.json: No such file or directory");
   TempDir dir;
-  auto is_dir = load_trace(dir.path());
+  auto is_dir = load_trace(dir.path(), builtin_actions());
   ASSERT_FALSE(is_dir);
   EXPECT_NE(is_dir.error().message().find("it is a directory"), std::string::npos);
 }
 
 TEST(Trace, RoundTripIsExact) {
-  auto t = load_trace(kTraces / "good_all_fields.json");
+  auto t = load_trace(kTraces / "good_all_fields.json", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
-  const std::string text = serialize_trace(*t);
-  auto back = parse_trace(text, "round.json");
+  const std::string text = serialize_trace(*t, builtin_actions());
+  auto back = parse_trace(text, "round.json", builtin_actions());
   ASSERT_TRUE(back) << back.error().message() << "\n" << text;
   expect_same(*t, *back);
-  EXPECT_EQ(serialize_trace(*back), text);
+  EXPECT_EQ(serialize_trace(*back, builtin_actions()), text);
 }
 
 TEST(Trace, RoundTripIsExactForArbitraryNumbers) {
@@ -405,7 +406,7 @@ TEST(Trace, RoundTripIsExactForArbitraryNumbers) {
     if (i % 100 == 50)
       trace.events.push_back(ActionEvent{"timeline.seek", format_double(rng.uniform() * 1e6), t});
   }
-  auto back = parse_trace(serialize_trace(trace), "random.json");
+  auto back = parse_trace(serialize_trace(trace, builtin_actions()), "random.json", builtin_actions());
   ASSERT_TRUE(back) << back.error().message();
   expect_same(trace, *back);
 }
@@ -417,22 +418,22 @@ TEST(Trace, SerializedHoverAndDefaults) {
   hover.phase = PointerPhase::move;
   hover.pos = {0.5f, 0.25f};
   trace.events.push_back(hover);
-  const std::string text = serialize_trace(trace);
+  const std::string text = serialize_trace(trace, builtin_actions());
   EXPECT_EQ(text,
             "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
             "{\"t\":0,\"type\":\"mouse\",\"phase\":\"hover\",\"x\":0.5,\"y\":0.25}\n]}\n");
-  EXPECT_EQ(serialize_trace(Trace{}), "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
+  EXPECT_EQ(serialize_trace(Trace{}, builtin_actions()), "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
 }
 
 TEST(Trace, AtomicSaveWritesTheWholeFile) {
   TempDir dir;
-  auto t = load_trace(kTraces / "good_line.json");
+  auto t = load_trace(kTraces / "good_line.json", builtin_actions());
   ASSERT_TRUE(t);
   const fs::path out = dir.path() / "session.json";
   { std::ofstream(out) << "old"; }
-  ASSERT_TRUE(save_trace_atomic(out, *t));
-  EXPECT_EQ(read_text(out), serialize_trace(*t));
-  auto back = load_trace(out);
+  ASSERT_TRUE(save_trace_atomic(out, *t, builtin_actions()));
+  EXPECT_EQ(read_text(out), serialize_trace(*t, builtin_actions()));
+  auto back = load_trace(out, builtin_actions());
   ASSERT_TRUE(back);
   expect_same(*t, *back);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
@@ -442,11 +443,11 @@ TEST(Trace, AtomicSaveWritesTheWholeFile) {
 
 TEST(Trace, AtomicSaveToMissingDirectoryFails) {
   TempDir dir;
-  auto r = save_trace_atomic(dir.path() / "no" / "such" / "x.json", Trace{});
+  auto r = save_trace_atomic(dir.path() / "no" / "such" / "x.json", Trace{}, builtin_actions());
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("cannot create a temporary file in"), std::string::npos) << r.error();
   EXPECT_NE(r.error().find("No such file or directory"), std::string::npos) << r.error();
-  auto onto_dir = save_trace_atomic(dir.path(), Trace{});
+  auto onto_dir = save_trace_atomic(dir.path(), Trace{}, builtin_actions());
   EXPECT_FALSE(onto_dir);
 }
 
@@ -466,7 +467,7 @@ TEST(Trace, FailedSaveLeavesTheOldFileUntouched) {
   rlimit small = old;
   small.rlim_cur = 4096;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  auto r = save_trace_atomic(out, big);
+  auto r = save_trace_atomic(out, big, builtin_actions());
   ::setrlimit(RLIMIT_FSIZE, &old);
   ::signal(SIGXFSZ, old_handler);
 
@@ -482,7 +483,7 @@ TEST(Trace, ReadOnlyDirectoryFailsCleanly) {
   const fs::path out = dir.path() / "session.json";
   { std::ofstream(out) << "keep"; }
   fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
-  auto r = save_trace_atomic(out, Trace{});
+  auto r = save_trace_atomic(out, Trace{}, builtin_actions());
   fs::permissions(dir.path(), fs::perms::owner_all);
   ASSERT_FALSE(r);
   EXPECT_EQ(read_text(out), "keep");

@@ -262,6 +262,44 @@ TEST(Ui, EveryBuiltInButtonHasAnIcon) {
       for (glm::vec2 p : l.points) EXPECT_TRUE(p.x >= 0.0f && p.x <= 1.0f && p.y >= 0.0f && p.y <= 1.0f) << name;
 }
 
+// The toolbox's tool buttons come from the tool table, in table order, with the rows' icons:
+// a tool added to a table gets its button without any layout edit.
+TEST(Ui, ToolButtonsComeFromTheToolTable) {
+  std::vector<std::string> table_actions, shown;
+  for (const ToolInfo& row : builtin_tools().rows()) table_actions.push_back("tool." + std::string(row.name));
+  const Ui builtin;
+  for (const ButtonView& b : builtin.buttons())
+    if (b.action.starts_with("tool.")) shown.push_back(b.action);
+  EXPECT_EQ(shown, table_actions);
+
+  ToolTable table = builtin_tools();
+  table.add({"stamp", "generic", "Stamp: a throwaway tool.", {}, nullptr});
+  const ActionRegistry actions = make_action_registry(table);
+  Ui ui(table, actions);
+  ui.layout({1280, 800});
+  const ButtonView* stamp = nullptr;
+  for (const ButtonView& b : ui.buttons())
+    if (b.action == "tool.stamp") stamp = &b;
+  ASSERT_NE(stamp, nullptr);
+  EXPECT_EQ(stamp->icon, "generic");
+  // Unavailable (no maker): greyed once the session says which tools work.
+  UiState st = ui.state();
+  st.implemented_tools = {"tool.ink"};
+  ui.set_state(st);
+  for (const ButtonView& b : ui.buttons())
+    if (b.action == "tool.stamp") EXPECT_FALSE(b.enabled);
+  expect_sane_layout(ui, {1280, 800});
+}
+
+TEST(Ui, AToolsGroupListsNoButtonsOfItsOwn) {
+  const std::string layout = R"({"format":"bio-sketch-layout","version":1,"toolbox":{"groups":[
+      {"name":"tools","tools":true,"buttons":[{"action":"tool.ink","icon":"ink"}]}]},"timeline":{}})";
+  auto r = parse_layout(layout, "l.json", builtin_tools(), builtin_actions());
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().find("l.json"), std::string::npos) << r.error();
+  EXPECT_NE(r.error().find("groups[0].buttons"), std::string::npos) << r.error();
+}
+
 class UiFiles : public ::testing::Test {
 protected:
   std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bs_ui_test_" + std::to_string(::getpid()));

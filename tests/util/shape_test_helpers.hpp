@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the shape tests: painting through the real BrushTool with synthetic pointer
+// Shared by the shape tests: painting through the real RegionBrush with synthetic pointer
 // events, and running the rest of the pipeline (placement, field, mesh).
 #include <cmath>
 #include <optional>
@@ -10,7 +10,7 @@
 
 #include "input/pointer_event.hpp"
 #include "mesh/polygonizer.hpp"
-#include "edit/tools/brush_tool.hpp"
+#include "edit/region_brush.hpp"
 #include "model/camera.hpp"
 #include "model/shape.hpp"
 #include "derive/shape_geometry.hpp"
@@ -20,7 +20,7 @@ namespace bs::test {
 
 // Pointer events on the simulation clock, 1/120 s apart.
 struct Painter {
-  BrushTool tool;
+  RegionBrush tool;
   double t = 0.0;
   std::int32_t id = 1;
 
@@ -50,7 +50,7 @@ struct Painter {
   }
   // Steps the clock past the commit delay and takes the region.
   std::optional<CommittedRegion> commit() {
-    t += BrushTool::kCommitDelay + 0.1;
+    t += RegionBrush::kCommitDelay + 0.1;
     tool.step(t);
     return tool.take_committed();
   }

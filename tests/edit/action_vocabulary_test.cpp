@@ -1,4 +1,4 @@
-#include "input/actions.hpp"
+#include "edit/action_vocabulary.hpp"
 
 #include <fstream>
 #include <set>
@@ -21,9 +21,11 @@ const std::set<std::string> kRequired = {
     "scene.export_gltf", "scene.save", "scene.load", "kiosk.scenario", "kiosk.attract",
     "texture.color", "texture.synthesize", "texture.k", "fill.run"};
 
+const ActionInfo* find_action(std::string_view name) { return builtin_actions().find(name); }
+
 TEST(Actions, RegistryHoldsExactlyTheRequiredNames) {
   std::set<std::string> names;
-  for (const ActionInfo& a : all_actions()) {
+  for (const ActionInfo& a : builtin_actions().all()) {
     EXPECT_TRUE(names.insert(std::string(a.name)).second) << "duplicate " << a.name;
     EXPECT_FALSE(a.description.empty()) << a.name;
   }
@@ -76,6 +78,38 @@ TEST(Actions, ValueValidationAndCanonicalForm) {
   EXPECT_FALSE(check("kiosk.scenario", std::string(kMaxActionValue + 1, 'a')).has_value());
 }
 
+TEST(Actions, ValuesAreParsedOnceIntoTypedValues) {
+  auto parse = [](std::string_view name, std::string_view value) {
+    return parse_action_value(*find_action(name), value);
+  };
+  EXPECT_DOUBLE_EQ(parse("timeline.seek", "1.50")->number, 1.5);
+  EXPECT_EQ(parse("camera.orbit", "0.10 -2e-1")->pair, glm::dvec2(0.1, -0.2));
+  EXPECT_EQ(parse("camera.orbit", "0.10 -2e-1")->text, "0.1 -0.2");
+  const auto named = parse("texture.color", "collagen");
+  ASSERT_TRUE(named);
+  EXPECT_FALSE(named->color_is_rgb);
+  EXPECT_EQ(named->text, "collagen");
+  const auto rgb = parse("texture.color", "0.5 0.25 1");
+  ASSERT_TRUE(rgb);
+  EXPECT_TRUE(rgb->color_is_rgb);
+  EXPECT_EQ(rgb->color, glm::vec3(0.5f, 0.25f, 1.0f));
+  EXPECT_FALSE(parse("texture.color", "purple"));
+  EXPECT_FALSE(parse("texture.color", "0.5 0.5"));
+  EXPECT_FALSE(parse("texture.color", "0.5 0.5 2"));
+  EXPECT_FALSE(parse("texture.color", "0.5 0.5 0.5 0.5"));
+  EXPECT_FALSE(parse("texture.color", "nan 0 0"));
+}
+
+TEST(Actions, CapabilitiesThatHaveNotLandedAreMarkedUnavailable) {
+  // They validate (a trace or a layout may name them) but do nothing.
+  for (const char* name : {"tool.arrow", "tool.flow", "tool.gradient", "tool.cut", "tool.cells",
+                           "timeline.add_event", "shape.select", "kiosk.scenario", "kiosk.attract"})
+    EXPECT_FALSE(find_action(name)->available) << name;
+  for (const char* name : {"tool.ink", "tool.brush", "tool.eraser", "tool.texture", "tool.fill", "tool.navigate",
+                           "texture.synthesize", "fill.run", "mode.play", "camera.orbit"})
+    EXPECT_TRUE(find_action(name)->available) << name;
+}
+
 // docs/actions.md must document every registered action and nothing else: every
 // `name.with_dot` in backticks that looks like an action is compared with the registry.
 TEST(Actions, DocumentationListsEveryAction) {
@@ -100,7 +134,7 @@ TEST(Actions, DocumentationListsEveryAction) {
     if (action_like) documented.insert(word);
     at = doc.find('`', end + 1);
   }
-  for (const ActionInfo& a : all_actions())
+  for (const ActionInfo& a : builtin_actions().all())
     EXPECT_TRUE(documented.count(std::string(a.name))) << a.name << " is not in docs/actions.md";
   for (const std::string& d : documented)
     EXPECT_NE(find_action(d), nullptr) << "docs/actions.md names unknown action " << d;

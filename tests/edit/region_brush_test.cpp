@@ -4,7 +4,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "edit/tools/brush_tool.hpp"
+#include "edit/region_brush.hpp"
 #include "util/shape_test_helpers.hpp"
 
 namespace bs {
@@ -19,30 +19,30 @@ float max_radius(const BrushRegion& r) {
   return m;
 }
 
-TEST(BrushTool, StampsAreInViewHeightUnitsAndRound) {
+TEST(RegionBrush, StampsAreInViewHeightUnitsAndRound) {
   test::Painter p(kAspect);
   p.tool.apply(p.event(PointerPhase::down, {0.25f, 0.75f}, 1.0f, false));
   ASSERT_EQ(p.tool.live_region().stamps().size(), 1u);
   const BrushStamp s = p.tool.live_region().stamps()[0];
   EXPECT_FLOAT_EQ(s.center.x, 0.25f * kAspect);
   EXPECT_FLOAT_EQ(s.center.y, 0.75f);
-  EXPECT_FLOAT_EQ(s.radius, BrushTool::kDefaultBaseRadius);
+  EXPECT_FLOAT_EQ(s.radius, RegionBrush::kDefaultBaseRadius);
   EXPECT_FALSE(s.erase);
   EXPECT_TRUE(p.tool.painting());
   EXPECT_TRUE(p.tool.has_live_region());
 }
 
-TEST(BrushTool, PressureScalesTheBrush) {
-  EXPECT_FLOAT_EQ(BrushTool::pressure_scale(1.0f), 1.0f);
-  EXPECT_FLOAT_EQ(BrushTool::pressure_scale(0.0f), BrushTool::kMinPressureScale);
-  EXPECT_FLOAT_EQ(BrushTool::pressure_scale(0.5f), 0.5f * (1.0f + BrushTool::kMinPressureScale));
-  EXPECT_FLOAT_EQ(BrushTool::pressure_scale(7.0f), 1.0f);  // clamped
+TEST(RegionBrush, PressureScalesTheBrush) {
+  EXPECT_FLOAT_EQ(RegionBrush::pressure_scale(1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(RegionBrush::pressure_scale(0.0f), RegionBrush::kMinPressureScale);
+  EXPECT_FLOAT_EQ(RegionBrush::pressure_scale(0.5f), 0.5f * (1.0f + RegionBrush::kMinPressureScale));
+  EXPECT_FLOAT_EQ(RegionBrush::pressure_scale(7.0f), 1.0f);  // clamped
   for (float pr : {0.2f, 0.5f, 1.0f}) {
     test::Painter p(kAspect);
     ASSERT_TRUE(p.tool.set_base_radius(0.04f));
     p.stroke(test::polyline({{0.2f, 0.5f}, {0.6f, 0.5f}}, kAspect), pr);
     for (const BrushStamp& s : p.tool.live_region().stamps())
-      EXPECT_FLOAT_EQ(s.radius, 0.04f * BrushTool::pressure_scale(pr));
+      EXPECT_FLOAT_EQ(s.radius, 0.04f * RegionBrush::pressure_scale(pr));
     // The band is gap-free: consecutive stamps overlap.
     const auto& st = p.tool.live_region().stamps();
     for (std::size_t i = 1; i < st.size(); ++i)
@@ -52,22 +52,22 @@ TEST(BrushTool, PressureScalesTheBrush) {
   test::Painter p(kAspect);
   p.tool.apply(p.event(PointerPhase::down, {0.5f, 0.5f}, 0.1f, false));
   p.tool.apply(p.event(PointerPhase::move, {0.5f, 0.5f}, 1.0f, false));
-  EXPECT_FLOAT_EQ(max_radius(p.tool.live_region()), BrushTool::kDefaultBaseRadius);
+  EXPECT_FLOAT_EQ(max_radius(p.tool.live_region()), RegionBrush::kDefaultBaseRadius);
   EXPECT_FALSE(p.tool.set_base_radius(kNaN));
   EXPECT_FALSE(p.tool.set_base_radius(-1.0f));
 }
 
-TEST(BrushTool, CommitsAfterTheDelayAndNotBefore) {
+TEST(RegionBrush, CommitsAfterTheDelayAndNotBefore) {
   test::Painter p(kAspect);
   p.stroke(test::polyline({{0.2f, 0.5f}, {0.6f, 0.5f}}, kAspect));
   const double lifted = p.t - 1.0 / 120.0;  // time of the up event
   ASSERT_TRUE(p.tool.commit_deadline().has_value());
-  EXPECT_NEAR(*p.tool.commit_deadline(), lifted + BrushTool::kCommitDelay, 1e-12);
-  EXPECT_FALSE(p.tool.step(lifted + 0.5 * BrushTool::kCommitDelay));
-  EXPECT_FALSE(p.tool.step(lifted + BrushTool::kCommitDelay - 0.01));
+  EXPECT_NEAR(*p.tool.commit_deadline(), lifted + RegionBrush::kCommitDelay, 1e-12);
+  EXPECT_FALSE(p.tool.step(lifted + 0.5 * RegionBrush::kCommitDelay));
+  EXPECT_FALSE(p.tool.step(lifted + RegionBrush::kCommitDelay - 0.01));
   EXPECT_FALSE(p.tool.has_committed());
   EXPECT_TRUE(p.tool.has_live_region());
-  EXPECT_TRUE(p.tool.step(lifted + BrushTool::kCommitDelay));
+  EXPECT_TRUE(p.tool.step(lifted + RegionBrush::kCommitDelay));
   auto c = p.tool.take_committed();
   ASSERT_TRUE(c.has_value());
   EXPECT_FLOAT_EQ(c->aspect, kAspect);
@@ -78,7 +78,7 @@ TEST(BrushTool, CommitsAfterTheDelayAndNotBefore) {
   EXPECT_FALSE(p.tool.step(lifted + 10.0));
 }
 
-TEST(BrushTool, NewStrokeBeforeTheDelayAddsToTheSameRegion) {
+TEST(RegionBrush, NewStrokeBeforeTheDelayAddsToTheSameRegion) {
   test::Painter p(kAspect);
   p.stroke(test::polyline({{0.2f, 0.3f}, {0.6f, 0.3f}}, kAspect));
   const std::size_t first = p.tool.live_region().stamps().size();
@@ -97,7 +97,7 @@ TEST(BrushTool, NewStrokeBeforeTheDelayAddsToTheSameRegion) {
   EXPECT_FALSE(p.tool.has_committed());  // one region, not two
 }
 
-TEST(BrushTool, CommitNowCommitsAtOnceEvenMidStroke) {
+TEST(RegionBrush, CommitNowCommitsAtOnceEvenMidStroke) {
   test::Painter p(kAspect);
   p.tool.apply(p.event(PointerPhase::down, {0.5f, 0.5f}, 1.0f, false));
   p.tool.apply(p.event(PointerPhase::move, {0.6f, 0.5f}, 1.0f, false));
@@ -110,7 +110,7 @@ TEST(BrushTool, CommitNowCommitsAtOnceEvenMidStroke) {
   EXPECT_FALSE(p.tool.commit_now());  // nothing to commit
 }
 
-TEST(BrushTool, EraserRemovesFromTheLiveRegion) {
+TEST(RegionBrush, EraserRemovesFromTheLiveRegion) {
   test::Painter p(kAspect);
   p.stroke(test::polyline({{0.2f, 0.5f}, {0.8f, 0.5f}}, kAspect));
   const std::size_t painted = p.tool.live_region().stamps().size();
@@ -146,7 +146,7 @@ TEST(BrushTool, EraserRemovesFromTheLiveRegion) {
   EXPECT_FALSE(e.commit().has_value());
 }
 
-TEST(BrushTool, CancelDropsOnlyThatStroke) {
+TEST(RegionBrush, CancelDropsOnlyThatStroke) {
   test::Painter p(kAspect);
   p.stroke(test::polyline({{0.2f, 0.3f}, {0.6f, 0.3f}}, kAspect));
   const auto before = p.tool.live_region().stamps();
@@ -169,7 +169,7 @@ TEST(BrushTool, CancelDropsOnlyThatStroke) {
   EXPECT_FALSE(q.commit().has_value());
 }
 
-TEST(BrushTool, TouchIsNotTheBrushAndHoverIsIgnored) {
+TEST(RegionBrush, TouchIsNotTheBrushAndHoverIsIgnored) {
   test::Painter p(kAspect);
   EXPECT_FALSE(p.tool.apply(p.event(PointerPhase::down, {0.5f, 0.5f}, 1.0f, false, PointerSource::touch)));
   EXPECT_TRUE(p.tool.apply(p.event(PointerPhase::move, {0.5f, 0.5f}, 1.0f, false)));  // hover
@@ -178,7 +178,7 @@ TEST(BrushTool, TouchIsNotTheBrushAndHoverIsIgnored) {
   EXPECT_TRUE(p.tool.has_live_region());
 }
 
-TEST(BrushTool, NaNInputHasADefinedOutcome) {
+TEST(RegionBrush, NaNInputHasADefinedOutcome) {
   // NaN position on down: no stroke; on move: the sample is skipped.
   test::Painter p(kAspect);
   p.tool.apply(p.event(PointerPhase::down, {kNaN, 0.5f}, 1.0f, false));
@@ -195,12 +195,12 @@ TEST(BrushTool, NaNInputHasADefinedOutcome) {
   test::Painter q(kAspect);
   q.stroke(test::polyline({{0.2f, 0.5f}, {0.6f, 0.5f}}, kAspect), kNaN);
   ASSERT_FALSE(q.tool.live_region().stamps().empty());
-  for (const BrushStamp& s : q.tool.live_region().stamps()) EXPECT_FLOAT_EQ(s.radius, BrushTool::kDefaultBaseRadius);
+  for (const BrushStamp& s : q.tool.live_region().stamps()) EXPECT_FLOAT_EQ(s.radius, RegionBrush::kDefaultBaseRadius);
   test::Painter r(kAspect);
   r.tool.apply(r.event(PointerPhase::down, {0.2f, 0.5f}, 0.0f, false));
   r.tool.apply(r.event(PointerPhase::move, {0.4f, 0.5f}, kNaN, false));
   for (const BrushStamp& s : r.tool.live_region().stamps())
-    EXPECT_FLOAT_EQ(s.radius, BrushTool::kDefaultBaseRadius * BrushTool::kMinPressureScale);
+    EXPECT_FLOAT_EQ(s.radius, RegionBrush::kDefaultBaseRadius * RegionBrush::kMinPressureScale);
   // NaN times: the latest finite time stands in, so the commit still happens on time.
   test::Painter t(kAspect);
   t.tool.apply(t.event(PointerPhase::down, {0.5f, 0.5f}, 1.0f, false));
@@ -208,12 +208,12 @@ TEST(BrushTool, NaNInputHasADefinedOutcome) {
   up.time = std::numeric_limits<double>::quiet_NaN();
   t.tool.apply(up);
   ASSERT_TRUE(t.tool.commit_deadline().has_value());
-  EXPECT_NEAR(*t.tool.commit_deadline(), BrushTool::kCommitDelay, 1e-9);
+  EXPECT_NEAR(*t.tool.commit_deadline(), RegionBrush::kCommitDelay, 1e-9);
   EXPECT_FALSE(t.tool.step(std::numeric_limits<double>::quiet_NaN()));
   EXPECT_TRUE(t.tool.step(1.0));
 }
 
-TEST(BrushTool, StrokeLeavingTheScreenIsClampedToItsEdge) {
+TEST(RegionBrush, StrokeLeavingTheScreenIsClampedToItsEdge) {
   test::Painter p(kAspect);
   p.stroke(test::polyline({{0.7f, 0.5f}, {1.4f, 0.5f}, {1.4f, -0.3f}}, kAspect));
   float max_u = 0.0f, min_v = 1.0f;
@@ -225,7 +225,7 @@ TEST(BrushTool, StrokeLeavingTheScreenIsClampedToItsEdge) {
   EXPECT_FLOAT_EQ(min_v, 0.0f);
 }
 
-TEST(BrushTool, AspectChangeKeepsStampsOverTheSameScenePoints) {
+TEST(RegionBrush, AspectChangeKeepsStampsOverTheSameScenePoints) {
   test::Painter p(kAspect);
   p.tool.apply(p.event(PointerPhase::down, {0.25f, 0.5f}, 1.0f, false));
   ASSERT_TRUE(p.tool.set_aspect(2.0f));
@@ -236,7 +236,7 @@ TEST(BrushTool, AspectChangeKeepsStampsOverTheSameScenePoints) {
   EXPECT_FLOAT_EQ(p.tool.aspect(), 2.0f);
 }
 
-TEST(BrushTool, SameEventsGiveTheSameStamps) {
+TEST(RegionBrush, SameEventsGiveTheSameStamps) {
   auto run = [] {
     test::Painter p(kAspect);
     p.stroke(test::circle({0.5f, 0.5f}, 0.2f, kAspect), 0.7f);
