@@ -282,7 +282,7 @@ void Editor::step(double now, double dt) {
   m_fills->collect();
   for (auto& t : m_tools)
     if (t) t->step(*this, now, dt);
-  m_timeline.step(dt);
+  m_timeline.advance();
 }
 
 // ---- commands -------------------------------------------------------------------------

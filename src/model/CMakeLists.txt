@@ -2,6 +2,7 @@
 # the camera. No threads, no files, no JSON: everything above reads and edits these values.
 add_library(bs_model
   document.cpp
+  story.cpp
   shape.cpp
   camera.cpp
   fibre_field.cpp

@@ -1,6 +1,8 @@
-# The story: timeline, modes (paper 5.3). Events with recorded states and the scenario
-# steps arrive here with the story capability.
+# The story (paper 5.3): the timeline and its modes, and the player that gives every
+# element's state at any story step (snapshots, exact seeking). Events' states live in the
+# document (model/story.hpp); scenarios' steps arrive here with the kiosk.
 add_library(bs_story
   timeline.cpp
+  story_player.cpp
 )
-target_link_libraries(bs_story PUBLIC bs_core)
+target_link_libraries(bs_story PUBLIC bs_anim bs_model bs_core)

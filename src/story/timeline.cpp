@@ -5,20 +5,18 @@
 namespace bs {
 
 bool Timeline::seek(double t) {
-  if (!std::isfinite(t) || t < 0.0) return false;
-  m_time = t;
+  if (!std::isfinite(t) || t < 0.0 || t > kMaxSeconds) return false;
+  m_step = std::int64_t(std::llround(t * kSimHz));
   return true;
 }
 
 void Timeline::set_mode(StoryMode mode) {
   m_mode = mode;
-  // Entering play mode is "play the story"; leaving it stops, so editing starts from a
-  // still picture at the time the visitor reached.
-  m_playing = mode == StoryMode::play;
+  if (mode == StoryMode::play) m_playing = true;
 }
 
-void Timeline::step(double dt) {
-  if (m_playing && std::isfinite(dt) && dt > 0.0) m_time += dt;
+void Timeline::advance() {
+  if (m_playing) ++m_step;
 }
 
 }  // namespace bs

@@ -3,17 +3,27 @@
 // whether the table is in creation or play mode. Plain state, advanced by the editor's
 // fixed simulation step (never by the wall clock), so a replayed trace plays the same.
 //
-// Modes. Creation mode: the tools edit; the story may play or be paused (periodic
-// animations run either way once they exist). Play mode: the story plays from the chosen
-// time and editing is off (pointer drags navigate); mode.create returns to editing.
-// Time is in seconds, >= 0 and finite; seek() refuses anything else.
+// Time is counted in simulation steps (core/sim_clock.hpp), never accumulated in seconds,
+// so the playhead is exactly on a step: seek() rounds to the nearest one.
+//
+// Modes. Creation mode: the tools edit; the story plays or is paused at will (periodic
+// animations run whenever it plays). Play mode: the story plays from the chosen time and
+// editing is off (pointer drags navigate); mode.create returns to editing, the story
+// still playing (pause it to edit a still moment).
+#include <cstdint>
+
+#include "core/sim_clock.hpp"
+
 namespace bs {
 
 enum class StoryMode : unsigned char { create, play };
 
 class Timeline {
 public:
-  double time() const { return m_time; }
+  static constexpr double kMaxSeconds = 24.0 * 3600.0;  // seek() refuses anything later
+
+  std::int64_t step() const { return m_step; }
+  double time() const { return double(m_step) * kSimStep; }
   bool playing() const { return m_playing; }
   StoryMode mode() const { return m_mode; }
   bool editing() const { return m_mode == StoryMode::create; }
@@ -21,16 +31,17 @@ public:
   void play() { m_playing = true; }
   void pause() { m_playing = false; }
   void toggle() { m_playing = !m_playing; }
-  // False (and nothing changes) for a time that is negative or not finite.
-  bool seek(double t);
-  // Play mode plays from the current time; creation mode keeps the playhead and pauses.
+  // False (and nothing changes) for a time that is negative, not finite or past kMaxSeconds.
+  bool seek(double seconds);
+  void seek_step(std::int64_t step) { m_step = step < 0 ? 0 : step; }
+  // Play mode plays from the current time; creation mode leaves playing as it is.
   void set_mode(StoryMode mode);
 
   // Advances the playhead by one simulation step while playing.
-  void step(double dt);
+  void advance();
 
 private:
-  double m_time = 0.0;
+  std::int64_t m_step = 0;
   bool m_playing = false;
   StoryMode m_mode = StoryMode::create;
 };

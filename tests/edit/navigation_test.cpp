@@ -126,7 +126,7 @@ TEST_F(NavigationTest, PlayModeTurnsEditingOffAndDragsNavigate) {
   EXPECT_TRUE(ed.apply(ActionEvent{"timeline.seek", "2", 0}));
   // Back in creation mode, the pen draws again and the playhead stays where it was.
   ASSERT_TRUE(ed.apply(ActionEvent{"mode.create", "", 0}));
-  EXPECT_FALSE(ed.timeline().playing());
+  EXPECT_FALSE(ed.timeline().playing());  // it was paused in play mode
   EXPECT_DOUBLE_EQ(ed.timeline().time(), 2.0);
   drag(ed, {0.3f, 0.5f}, {0.6f, 0.4f}, kButtonPrimary);
   EXPECT_EQ(ed.document().ink.size(), 1u);

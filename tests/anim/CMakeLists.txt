@@ -1,0 +1,4 @@
+# The animation core: trajectories, random motion, one element's simulation.
+add_executable(test_anim motion_test.cpp)
+target_link_libraries(test_anim PRIVATE bs_anim bs_test_util GTest::gtest_main)
+gtest_discover_tests(test_anim DISCOVERY_TIMEOUT 60)
