@@ -4,6 +4,7 @@
 #include <map>
 #include <vector>
 
+#include "edit/story_scene.hpp"
 #include "render/fibre_pass.hpp"
 #include "render/shape_pass.hpp"
 #include "derive/fill_service.hpp"
@@ -26,10 +27,29 @@ void draw_session(Renderer& renderer, Session& session, glm::ivec2 size_px) {
   const Editor& editor = session.editor();
   const ToolOverlay overlay = editor.overlay();
 
-  // Clones of container fillings are instances of their source shape's mesh.
+  // Where the story has taken each element (state i belongs to element i).
+  const auto& elements = editor.story_elements();
+  const auto& states = editor.story_state().elements;
+  std::map<ElementRef, std::size_t> element_index;
+  for (std::size_t i = 0; i < elements.size() && i < states.size(); ++i) element_index[elements[i].ref] = i;
+  auto state_of = [&](const ElementRef& ref, glm::vec3& rest_centre) -> const ElementState* {
+    auto it = element_index.find(ref);
+    if (it == element_index.end()) return nullptr;
+    rest_centre = elements[it->second].rest_centre;
+    return &states[it->second].second;
+  };
+
+  // Clones of container fillings are instances of their source shape's mesh, each moved by
+  // its own story state.
   std::map<std::uint32_t, std::vector<glm::mat4>> clones;
   for (const FillGeometry& fill : editor.fill_geometry())
-    for (const CloneInstance& c : fill.clones) clones[c.source].push_back(c.model);
+    for (std::size_t k = 0; k < fill.clones.size(); ++k) {
+      const CloneInstance& c = fill.clones[k];
+      glm::vec3 centre;
+      const ElementState* s = state_of({c.source, fill.id, std::uint32_t(k)}, centre);
+      if (s && !s->visible) continue;
+      clones[c.source].push_back(s ? element_motion(*s, centre) * c.model : c.model);
+    }
 
   std::vector<ShapeDraw> shapes;
   for (const auto& shape : editor.document().shapes) {
@@ -40,6 +60,12 @@ void draw_session(Renderer& renderer, Session& session, glm::ivec2 size_px) {
     d.mesh_revision = editor.shape_mesh_revision(shape.id);
     d.mesh = mesh;
     d.color = shape.color;
+    glm::vec3 centre;
+    if (const ElementState* s = state_of({shape.id, 0, 0}, centre)) {
+      if (!s->visible) continue;
+      d.model = element_motion(*s, centre);
+      d.color.a *= s->opacity;
+    }
     for (const ToolOverlay::Emphasis& e : overlay.emphasis)
       if (e.shape == shape.id) {
         d.highlighted = e.highlighted;

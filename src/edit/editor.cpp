@@ -11,7 +11,9 @@
 #include "derive/fill_service.hpp"
 #include "derive/geometry_service.hpp"
 #include "edit/action_vocabulary.hpp"
+#include "edit/arrow_drawing.hpp"
 #include "edit/shape_placement.hpp"
+#include "edit/story_scene.hpp"
 #include "io/scene_export.hpp"
 #include "io/scene_file.hpp"
 
@@ -47,6 +49,10 @@ std::span<const Editor::Command> Editor::commands() {
     {"timeline.pause", &Editor::timeline_pause, kPlays},
     {"timeline.toggle", &Editor::timeline_toggle, kPlays},
     {"timeline.seek", &Editor::timeline_seek, kPlays},
+    {"timeline.add_event", &Editor::add_event, kEdits},
+    {"timeline.remove_event", &Editor::remove_event, kEdits},
+    {"timeline.move_event", &Editor::move_event, kEdits},
+    {"timeline.goto_event", &Editor::goto_event, kPlays},
     {"mode.create", &Editor::mode_create, kPlays},
     {"mode.play", &Editor::mode_play, kPlays},
     {"camera.reset", &Editor::camera_reset, kPlays},
@@ -145,6 +151,28 @@ void Editor::sync_derived() {
   m_fills->sync(m_doc.fills, m_doc.shapes, *m_geometry, [this](std::uint32_t id) { return m_imported.mesh(id); });
   if (m_synchronous_geometry) m_fills->wait_idle();
   m_fills->collect();
+  sync_story();
+}
+
+void Editor::sync_story() {
+  const StoryInputs in{&m_doc, m_geometry.get(), &m_fills->fills(), &m_imported};
+  m_story.set_scene(bs::story_elements(in), m_doc.events, story_key(in));
+  m_story.state_at(m_timeline.step());
+}
+
+void Editor::hint(std::string text) {
+  log::info("hint: " + text);
+  m_hint = std::move(text);
+  m_hint_until = m_now + kHintSeconds;
+}
+
+void Editor::add_default_motion(Document& d, const Shape& shape) {
+  if (shape.category != ShapeCategory::bacterium) return;
+  RandomMotion m;
+  m.id = d.next_motion_id++;
+  m.shape = shape.id;
+  m.seed = 0x6261637465726961ULL ^ shape.id;  // "bacteria"
+  d.motions.push_back(m);
 }
 
 void Editor::commit_region(const CommittedRegion& c) {
@@ -181,6 +209,7 @@ void Editor::commit_region(const CommittedRegion& c) {
       shape.id = d.next_shape_id++;
       shape.category = m_category;
       shape.color = category_info(m_category).color;
+      add_default_motion(d, shape);
       d.shapes.push_back(std::move(shape));
       target = &d.shapes.back();
     }
@@ -222,7 +251,11 @@ void Editor::select_tool(int row) {
 
 ToolOverlay Editor::overlay() const {
   ToolOverlay out;
-  if (Tool* t = current(); t && m_timeline.editing()) t->overlay(*this, out);
+  if (!m_timeline.editing()) return out;  // play mode shows the story, not its making
+  // Trajectories show as arrows while editing, whatever the tool.
+  for (const Trajectory& t : m_doc.trajectories)
+    out.guides.push_back(arrow_guide(t, arrow_width(m_story.elements(), t.element), false));
+  if (Tool* t = current()) t->overlay(*this, out);
   return out;
 }
 
@@ -277,12 +310,19 @@ void Editor::step(double now, double dt) {
     if (m_synchronous_geometry) m_geometry->wait_idle();
     m_geometry->collect();
   }
-  // Clones placed since the last step (all of them when replaying synchronously).
+  // Clones placed since the last step (all of them when replaying synchronously): they
+  // are story elements too.
   if (m_fills->busy() && m_synchronous_geometry) m_fills->wait_idle();
-  m_fills->collect();
+  if (m_fills->collect()) sync_story();
+  m_now = now;
   for (auto& t : m_tools)
     if (t) t->step(*this, now, dt);
   m_timeline.advance();
+  m_story.state_at(m_timeline.step());
+  if (m_hint_until >= 0.0 && now >= m_hint_until) {
+    m_hint.clear();
+    m_hint_until = -1.0;
+  }
 }
 
 // ---- commands -------------------------------------------------------------------------
@@ -314,6 +354,7 @@ bool Editor::import_asset(const ActionValue& v) {
     shape.color = category_info(m_category).color;
     shape.asset = path.string();
     shape.asset_offset = m_camera.target;
+    add_default_motion(d, shape);
     d.shapes.push_back(std::move(shape));
   });
   return true;
@@ -407,7 +448,91 @@ bool Editor::timeline_toggle(const ActionValue&) {
   return true;
 }
 
-bool Editor::timeline_seek(const ActionValue& v) { return m_timeline.seek(v.number); }
+bool Editor::timeline_seek(const ActionValue& v) {
+  if (!m_timeline.seek(v.number)) return false;
+  m_story.state_at(m_timeline.step());
+  return true;
+}
+
+namespace {
+
+const StoryEvent* event_by_id(const Document& d, double id) {
+  for (const StoryEvent& e : d.events)
+    if (double(e.id) == id) return &e;
+  return nullptr;
+}
+
+}  // namespace
+
+bool Editor::add_event(const ActionValue&) {
+  const std::int64_t step = m_timeline.step();
+  for (const StoryEvent& e : m_doc.events)
+    if (e.step == step) {
+      hint("There is already an event here.");
+      return false;
+    }
+  // The event records every element's state now (paper 5.3).
+  const StoryState recorded = m_story.state_at(step);
+  return change([&](Document& d) {
+    StoryEvent e;
+    e.id = d.next_event_id++;
+    e.step = step;
+    e.recorded = recorded;
+    d.events.push_back(std::move(e));
+  });
+}
+
+bool Editor::remove_event(const ActionValue& v) {
+  if (!event_by_id(m_doc, v.number)) {
+    log::warn("timeline.remove_event: no event " + v.text);
+    return false;
+  }
+  return change([&](Document& d) {
+    std::erase_if(d.events, [&](const StoryEvent& e) { return double(e.id) == v.number; });
+  });
+}
+
+bool Editor::move_event(const ActionValue& v) {
+  const StoryEvent* e = event_by_id(m_doc, v.pair.x);
+  Timeline at;
+  if (!e || !at.seek(v.pair.y)) {
+    log::warn("timeline.move_event: needs \"<event id> <seconds>\" of an existing event, got '" + v.text + "'");
+    return false;
+  }
+  const std::int64_t step = at.step();
+  for (const StoryEvent& other : m_doc.events)
+    if (other.step == step && other.id != e->id) {
+      hint("There is already an event there.");
+      return false;
+    }
+  // The event records the story as it is at its new time: simulated without it.
+  const std::uint32_t id = e->id;
+  std::vector<StoryEvent> others;
+  for (const StoryEvent& other : m_doc.events)
+    if (other.id != id) others.push_back(other);
+  StoryPlayer without(kSimStep);
+  const StoryInputs in{&m_doc, m_geometry.get(), &m_fills->fills(), &m_imported};
+  without.set_scene(bs::story_elements(in), others, 0);
+  const StoryState recorded = without.state_at(step);
+  return change([&](Document& d) {
+    for (StoryEvent& ev : d.events)
+      if (ev.id == id) {
+        ev.step = step;
+        ev.recorded = recorded;
+      }
+  });
+}
+
+bool Editor::goto_event(const ActionValue& v) {
+  const StoryEvent* e = event_by_id(m_doc, v.number);
+  if (!e) {
+    log::warn("timeline.goto_event: no event " + v.text);
+    return false;
+  }
+  m_timeline.seek_step(e->step);
+  m_story.state_at(e->step);
+  return true;
+}
 
 bool Editor::mode_create(const ActionValue&) {
   m_timeline.set_mode(StoryMode::create);

@@ -44,6 +44,7 @@
 #include "io/asset_library.hpp"
 #include "model/camera.hpp"
 #include "model/document.hpp"
+#include "story/story_player.hpp"
 #include "story/timeline.hpp"
 
 namespace bs {
@@ -74,7 +75,14 @@ public:
   const Camera& camera() const override { return m_camera; }
   void set_view_aspect(float aspect);
   ShapeCategory category() const override { return m_category; }
-  const Timeline& timeline() const { return m_timeline; }
+  const Timeline& timeline() const override { return m_timeline; }
+  // The story at the playhead: the elements and their states (state i is element i's).
+  const std::vector<anim::SimElement>& story_elements() const override { return m_story.elements(); }
+  const StoryState& story_state() const override { return m_story.current(); }
+  // The latest hint and the simulation time until which it shows (empty: none).
+  const std::string& hint_text() const { return m_hint; }
+  double hint_until() const { return m_hint_until; }
+  static constexpr double kHintSeconds = 4.0;
 
   // Tools: the table they were made from, the selected row, and a tool by type (null when
   // the table has no such tool) for tests and tools' own getters.
@@ -97,14 +105,14 @@ public:
   void wait_for_geometry();
   // The current mesh of a shape, painted or imported (null while none exists yet), and a
   // number that changes whenever that mesh does (for GPU uploads).
-  const TriMesh* shape_mesh(std::uint32_t id) const;
+  const TriMesh* shape_mesh(std::uint32_t id) const override;
   std::uint64_t shape_mesh_revision(std::uint32_t id) const;
   // Waits for meshing, then writes every shape to binary glTF; an error message on failure.
   std::expected<void, std::string> export_gltf(const std::string& path);
   // Fibre fields as drawn: synthesized and lifted, or the exemplar being sketched.
   const std::vector<FibreGeometry>& fibre_geometry() const { return m_fibres.fields(); }
   // Clones of the container fillings, per fill (streamed in while a fill runs).
-  const std::vector<FillGeometry>& fill_geometry() const;
+  const std::vector<FillGeometry>& fill_geometry() const override;
   float fill_progress() const;  // [0, 1]; 1 when no fill is running
   bool fill_busy() const;
   std::size_t undo_depth() const { return m_undo.size(); }
@@ -134,6 +142,12 @@ private:
   void replace_document(Document doc);
   void commit_region(const CommittedRegion& region);
   void sync_derived();
+  // Hands the story player the current elements (after any change of the document or of
+  // the derived geometry) and brings the state to the playhead.
+  void sync_story();
+  void hint(std::string text) override;
+  // A shape just made of a category that wanders (bacteria) gets its random motion.
+  static void add_default_motion(Document& d, const Shape& shape);
 
   // Commands (kCommands): the value is already validated and parsed.
   bool set_category(const ActionValue& v);
@@ -149,6 +163,10 @@ private:
   bool timeline_pause(const ActionValue& v);
   bool timeline_toggle(const ActionValue& v);
   bool timeline_seek(const ActionValue& v);
+  bool add_event(const ActionValue& v);
+  bool remove_event(const ActionValue& v);
+  bool move_event(const ActionValue& v);
+  bool goto_event(const ActionValue& v);
   bool mode_create(const ActionValue& v);
   bool mode_play(const ActionValue& v);
   bool camera_reset(const ActionValue& v);
@@ -168,6 +186,10 @@ private:
   Camera m_camera;
   ShapeCategory m_category = ShapeCategory::vessel;
   Timeline m_timeline;
+  StoryPlayer m_story{kSimStep};
+  std::string m_hint;
+  double m_hint_until = -1.0;
+  double m_now = 0.0;  // simulation time of the last step
   RegionBrush m_region;
   CameraDrag m_camera_drag;                   // right / middle drags, and every drag in play mode
   std::string m_scene_path = kDefaultScenePath;  // the current document's file

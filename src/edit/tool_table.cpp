@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "edit/tools/arrow_tool.hpp"
 #include "edit/tools/brush_tool.hpp"
 #include "edit/tools/eraser_tool.hpp"
 #include "edit/tools/fill_tool.hpp"
@@ -63,7 +64,10 @@ const ToolTable& builtin_tools() {
        "Container filling: a pen tap on a shape selects it as the container (a see-through window opens in its wall "
        "there); pen strokes then paint sub-shapes inside it with the region brush; fill.run fills it.",
        FillTool::actions(), make<FillTool>},
-      {"arrow", "arrow", "Arrow: a trajectory drawn from an object, sampled by drawing time.", {}, nullptr},
+      {"arrow", "arrow",
+       "Arrow: a stroke from an element is its trajectory, at the speed it was drawn, from the playhead; a tap on an "
+       "element switches its random motion on or off; a tap on an arrow selects it (arrow.delete removes it).",
+       ArrowTool::actions(), make<ArrowTool>},
       {"flow", "flow", "Flow: arrows and a line inside a container define a flow field.", {}, nullptr},
       {"gradient", "gradient", "Gradient triangle: a directional force on shapes of one category.", {}, nullptr},
       {"cut", "cut", "Cut: a view-plane stroke hides what lies inside a narrow triangle at its end.", {}, nullptr},

@@ -59,7 +59,8 @@ bool stamp_revisions(Document& after, const Document& before, std::uint64_t& cou
     changed = stamp_collection(now, old, counter) || changed;
   });
   if (after.next_shape_id != before.next_shape_id || after.next_fibre_id != before.next_fibre_id ||
-      after.next_fill_id != before.next_fill_id)
+      after.next_fill_id != before.next_fill_id || after.next_trajectory_id != before.next_trajectory_id ||
+      after.next_motion_id != before.next_motion_id || after.next_event_id != before.next_event_id)
     changed = true;
   after.revision = changed ? ++counter : before.revision;
   return changed;

@@ -23,6 +23,7 @@
 #include "model/container_fill.hpp"
 #include "model/fibre_field.hpp"
 #include "model/shape.hpp"
+#include "model/story.hpp"
 #include "sketch/stroke.hpp"
 
 namespace bs {
@@ -32,9 +33,15 @@ struct Document {
   std::vector<Shape> shapes;           // painted and imported shapes, in creation order
   std::vector<FibreField> fibres;      // texture-tool exemplars, in creation order
   std::vector<ContainerFill> fills;    // container fillings, in creation order
+  std::vector<Trajectory> trajectories;  // arrows (paper 5.1), in creation order
+  std::vector<RandomMotion> motions;     // random motion of elements, in creation order
+  std::vector<StoryEvent> events;        // timeline events (paper 5.3), in creation order
   std::uint32_t next_shape_id = 1;
   std::uint32_t next_fibre_id = 1;
   std::uint32_t next_fill_id = 1;
+  std::uint32_t next_trajectory_id = 1;
+  std::uint32_t next_motion_id = 1;
+  std::uint32_t next_event_id = 1;
   std::uint64_t revision = 0;          // changes with every change of any element
 
   bool empty() const;  // no element in any collection
@@ -46,7 +53,10 @@ inline constexpr auto kDocumentCollections =
     std::make_tuple(std::pair{std::string_view("ink"), &Document::ink},
                     std::pair{std::string_view("shapes"), &Document::shapes},
                     std::pair{std::string_view("fibres"), &Document::fibres},
-                    std::pair{std::string_view("fills"), &Document::fills});
+                    std::pair{std::string_view("fills"), &Document::fills},
+                    std::pair{std::string_view("trajectories"), &Document::trajectories},
+                    std::pair{std::string_view("motions"), &Document::motions},
+                    std::pair{std::string_view("events"), &Document::events});
 
 // visit(name, collection) for every element collection of `doc`, in file order.
 template <class Doc, class Visit>

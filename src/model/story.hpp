@@ -75,6 +75,9 @@ struct Trajectory {
   std::uint32_t event = 0;
   std::int64_t start = 0;
   std::vector<TrajectorySample> samples;
+  // Where the element's centre was, in world units, when the arrow was drawn: the arrow is
+  // shown from there (the motion itself is relative and needs no origin).
+  glm::vec3 origin{0.0f};
   std::uint64_t revision = 0;
   bool operator==(const Trajectory&) const = default;
   double duration() const { return samples.empty() ? 0.0 : samples.back().t; }

@@ -45,6 +45,11 @@ const StoryState& StoryPlayer::state_at(std::int64_t step) {
     --it;
     if (!from || it->first > from->step) from = &it->second;
   }
+  StoryState rest;  // no snapshot yet (no scene was ever set): everything at rest at step 0
+  if (!from) {
+    for (const anim::SimElement& e : m_elements) rest.elements.push_back({e.ref, ElementState{}});
+    from = &rest;
+  }
   const std::int64_t start = from->step;
   const std::int64_t first_snap = (start / kSnapshotSteps + 1) * kSnapshotSteps;
   const std::int64_t snaps = step >= first_snap ? (step - first_snap) / kSnapshotSteps + 1 : 0;

@@ -19,7 +19,9 @@ const std::set<std::string> kRequired = {
     "timeline.pause", "timeline.toggle", "timeline.seek", "timeline.add_event", "mode.create",
     "mode.play", "camera.reset", "camera.preset", "camera.orbit", "camera.zoom", "camera.pan",
     "scene.export_gltf", "scene.save", "scene.load", "kiosk.scenario", "kiosk.attract",
-    "texture.color", "texture.synthesize", "texture.k", "fill.run"};
+    "texture.color", "texture.synthesize", "texture.k", "fill.run",
+    // the story engine
+    "timeline.remove_event", "timeline.move_event", "timeline.goto_event", "arrow.delete"};
 
 const ActionInfo* find_action(std::string_view name) { return builtin_actions().find(name); }
 
@@ -102,11 +104,12 @@ TEST(Actions, ValuesAreParsedOnceIntoTypedValues) {
 
 TEST(Actions, CapabilitiesThatHaveNotLandedAreMarkedUnavailable) {
   // They validate (a trace or a layout may name them) but do nothing.
-  for (const char* name : {"tool.arrow", "tool.flow", "tool.gradient", "tool.cut", "tool.cells",
-                           "timeline.add_event", "shape.select", "kiosk.scenario", "kiosk.attract"})
+  for (const char* name : {"tool.flow", "tool.gradient", "tool.cut", "tool.cells", "shape.select",
+                           "kiosk.scenario", "kiosk.attract"})
     EXPECT_FALSE(find_action(name)->available) << name;
   for (const char* name : {"tool.ink", "tool.brush", "tool.eraser", "tool.texture", "tool.fill", "tool.navigate",
-                           "texture.synthesize", "fill.run", "mode.play", "camera.orbit"})
+                           "tool.arrow", "timeline.add_event", "texture.synthesize", "fill.run", "mode.play",
+                           "camera.orbit", "arrow.delete"})
     EXPECT_TRUE(find_action(name)->available) << name;
 }
 
@@ -118,6 +121,10 @@ TEST(Actions, DocumentationListsEveryAction) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string doc = ss.str();
+  // A word in backticks is action-like when it starts with the prefix of some action
+  // ("tool.", "timeline.", ...), so a misspelt or stale action name is caught too.
+  std::set<std::string> prefixes;
+  for (const ActionInfo& a : builtin_actions().all()) prefixes.insert(std::string(a.name.substr(0, a.name.find('.'))));
   std::set<std::string> documented;
   for (std::size_t at = doc.find('`'); at != std::string::npos;) {
     const std::size_t end = doc.find('`', at + 1);
@@ -125,12 +132,7 @@ TEST(Actions, DocumentationListsEveryAction) {
     const std::string word = doc.substr(at + 1, end - at - 1);
     const std::size_t dot = word.find('.');
     const std::string prefix = word.substr(0, dot);
-    const bool action_like = dot != std::string::npos &&
-                             (prefix == "tool" || prefix == "shape" || prefix == "edit" ||
-                              prefix == "timeline" || prefix == "mode" || prefix == "camera" ||
-                              prefix == "scene" || prefix == "kiosk" || prefix == "texture" ||
-                              prefix == "fill") &&
-                             word.find(' ') == std::string::npos;
+    const bool action_like = dot != std::string::npos && prefixes.count(prefix) && word.find(' ') == std::string::npos;
     if (action_like) documented.insert(word);
     at = doc.find('`', end + 1);
   }

@@ -84,7 +84,7 @@ TEST(Document, CollectionsAreVisitedOnceEachInFileOrder) {
   d.shapes = {shape(3)};
   std::vector<std::string> names;
   for_each_collection(d, [&](std::string_view name, const auto&) { names.emplace_back(name); });
-  EXPECT_EQ(names, (std::vector<std::string>{"ink", "shapes", "fibres", "fills"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"ink", "shapes", "fibres", "fills", "trajectories", "motions", "events"}));
   EXPECT_FALSE(d.empty());
   d.clear();
   EXPECT_TRUE(d.empty());
