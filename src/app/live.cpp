@@ -56,16 +56,35 @@ int run_live(const Options& o) {
   if (!o.record.empty()) session.start_recording(o.record);
   if (trace) session.start_replay(std::move(*trace));
 
-  // On a board without a desktop SDL has no pen: read tablets and touchscreens through
-  // libinput. On a desktop the compositor owns the devices and SDL delivers them.
+  // Input sources. SDL gives the keys, the mouse and, on a desktop, the touchscreen.
+  // On a board without a desktop SDL has no pen: libinput reads tablets and touchscreens
+  // and SDL's pointer events (its own copies of them) are not used. On a desktop SDL2
+  // delivers a pen tablet as a plain mouse (no pressure, tilt or eraser), so the tablet
+  // alone is read through libinput too where the user may read it (group input, or the
+  // rule in deploy/udev/); while the pen owns the system pointer SDL's mouse events are
+  // its duplicates and are dropped (SdlInput::set_mouse_suppressed).
+  SdlInput sdl_input;
   std::unique_ptr<LibinputSource> libinput;
-  if (win.video_driver() == "kmsdrm") {
-    auto src = LibinputSource::open();
+  const std::string driver = win.video_driver();
+  const bool board = driver == "kmsdrm";
+  if (board) {
+    auto src = LibinputSource::open({.devices = LibinputDevices::pens_and_touch});
     if (src)
       libinput = std::move(*src);
     else
       log::warn("no libinput input (" + src.error() + "); using SDL's mouse and touch only");
+  } else if (driver == "wayland" && !ws.fullscreen) {
+    // Wayland tells no window where it is on the screen, and the tablet covers the screen.
+    log::warn("pen tablet: a Wayland window does not know where it is on the screen, so the pen cannot be "
+              "placed on it; pressure and eraser need fullscreen (run without --window); using SDL's mouse");
+  } else if (driver == "x11" || driver == "wayland") {
+    auto src = LibinputSource::open({.devices = LibinputDevices::pens_only});
+    if (src)
+      libinput = std::move(*src);
+    else
+      log::warn("pen tablet: " + src.error() + "; pressure and eraser unavailable, using SDL's mouse");
   }
+  const bool sdl_pointers = !(board && libinput);
 
   Watchdog watchdog;
   bool ready_sent = false;
@@ -79,20 +98,29 @@ int run_live(const Options& o) {
     if (dsize != session.view()) session.resize(dsize);
 
     // Input is applied as soon as it arrives, before drawing, so ink never lags a frame
-    // behind the pen; it is stamped with the simulation time of the next step.
+    // behind the pen; it is stamped with the simulation time of the next step. libinput
+    // first: it reads the kernel directly, ahead of the compositor's copy of the same pen
+    // motion that reaches SDL, so the pen takes the pointer before its duplicates come.
+    std::vector<PointerEvent> pen;
+    if (libinput) {
+      if (!board) libinput->set_placement(win.tablet_placement());
+      pen = libinput->poll();
+      if (auto cancel = sdl_input.set_mouse_suppressed(libinput->pen_owns_pointer(), session.now()))
+        session.feed_live(*cancel);
+    }
     SDL_Event e;
     while (SDL_PollEvent(&e)) {
-      const auto t = translate_sdl_event(e, wsize, session.now(), ws.fullscreen);
+      const auto t = sdl_input.translate(e, wsize, session.now(), ws.fullscreen);
       if (std::holds_alternative<QuitRequest>(t)) quit = true;
-      if (libinput && std::holds_alternative<PointerEvent>(t)) continue;  // libinput has them
+      if (!sdl_pointers && std::holds_alternative<PointerEvent>(t)) continue;  // libinput has them
       if (auto* p = std::get_if<PointerEvent>(&t)) session.feed_live(*p);
       if (auto* a = std::get_if<ActionEvent>(&t)) session.feed_live(*a);
     }
-    if (libinput)
-      for (auto p : libinput->poll()) {
-        p.time = session.now();
-        session.feed_live(p);
-      }
+    for (PointerEvent& p : pen) {
+      p.time = session.now();
+      p.modifiers = sdl_input.modifiers();  // libinput reads no keyboard
+      session.feed_live(p);
+    }
 
     const double now = wall_seconds();
     accumulator += std::min(now - last, 0.25);

@@ -40,6 +40,82 @@ const char* kind_name(RawTouchKind k) {
 
 }  // namespace
 
+std::uint8_t tablet_button_bit(std::uint32_t evdev_code) {
+  switch (evdev_code) {
+    case kEvdevBtnStylus: return kButtonSecondary;
+    case kEvdevBtnStylus2: return kButtonMiddle;
+    case kEvdevBtnLeft: return kButtonPrimary;
+    case kEvdevBtnRight: return kButtonSecondary;
+    case kEvdevBtnMiddle: return kButtonMiddle;
+    default: return 0;
+  }
+}
+
+glm::dvec2 tablet_to_view(glm::dvec2 output_pos, const TabletPlacement& placement) {
+  const ScreenRect& a = placement.tablet_area;
+  const ScreenRect& v = placement.view;
+  const glm::dvec2 screen(a.x + output_pos.x * a.w, a.y + output_pos.y * a.h);
+  return {(screen.x - v.x) / v.w, (screen.y - v.y) / v.h};
+}
+
+bool LibinputTranslator::set_placement(const TabletPlacement& p) {
+  auto good = [](const ScreenRect& r) {
+    return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.w) && std::isfinite(r.h) &&
+           r.w > 0.0 && r.h > 0.0;
+  };
+  if (!good(p.tablet_area) || !good(p.view)) {
+    warn("tablet placement refused (tablet area " + format_double(p.tablet_area.w) + " x " +
+         format_double(p.tablet_area.h) + ", view " + format_double(p.view.w) + " x " +
+         format_double(p.view.h) + " at " + format_double(p.view.x) + ", " + format_double(p.view.y) +
+         "): every value must be finite and every size positive; keeping the last placement");
+    return false;
+  }
+  m_placement = p;
+  return true;
+}
+
+void LibinputTranslator::device_removed(std::uint32_t device, std::vector<PointerEvent>& out) {
+  for (auto& [key, tool] : m_tools) {
+    if (tool.device != device) continue;
+    if (tool.contact) {
+      PointerEvent e;
+      e.id = tool.id;
+      e.source = PointerSource::pen;
+      e.phase = PointerPhase::cancel;
+      const glm::dvec2 in_view = tablet_to_view(tool.pos, m_placement);
+      e.pos = clamp_pos(in_view.x, in_view.y);
+      e.time = m_last_time;
+      e.pressure = tool.pressure;
+      e.tilt = tool.tilt;
+      e.eraser = std::get<2>(key);
+      e.buttons = tool.held;
+      out.push_back(e);
+    }
+    if (tool.in_proximity) tool.out_usec = tool.last_usec;
+    tool.in_proximity = false;
+    tool.contact = false;
+    tool.held = 0;
+  }
+}
+
+bool LibinputTranslator::pen_owns_pointer(std::uint64_t now_usec) const {
+  auto within = [now_usec](std::uint64_t since, std::uint64_t limit) {
+    return now_usec <= since || now_usec - since < limit;  // a clock read just before the event counts
+  };
+  for (const auto& [key, tool] : m_tools) {
+    if (tool.contact) return true;
+    if (tool.in_proximity && within(tool.last_usec, kPenQuietUsec)) return true;
+    if (!tool.in_proximity && tool.out_usec && within(*tool.out_usec, kProximityTrailUsec)) return true;
+  }
+  return false;
+}
+
+bool LibinputTranslator::pen_in_proximity() const {
+  for (const auto& [key, tool] : m_tools)
+    if (tool.in_proximity) return true;
+  return false;
+}
+
 double LibinputTranslator::time_of(std::uint64_t usec) {
   if (!m_have_t0) {
     m_have_t0 = true;
@@ -74,14 +150,25 @@ LibinputTranslator::Tool& LibinputTranslator::tool_for(const RawTabletTool& raw)
 
 void LibinputTranslator::translate(const RawTabletTool& raw, std::vector<PointerEvent>& out) {
   const double t = time_of(raw.time_usec);
-  if (raw.kind == RawTabletKind::button) return;
   Tool& tool = tool_for(raw);
+  // Proximity and timing first: even a sample rejected below is the pen near the tablet,
+  // moving the compositor's pointer.
+  tool.device = raw.device;
+  tool.last_usec = raw.time_usec;
+  tool.in_proximity = raw.kind != RawTabletKind::proximity_out;
+  if (raw.kind == RawTabletKind::proximity_out) tool.out_usec = raw.time_usec;
 
-  // Position: a bad sample is dropped, except that a tip or proximity change must still
-  // happen (else the pen would stay down forever), at the last good position.
+  std::uint8_t bit = 0;
+  if (raw.kind == RawTabletKind::button) {
+    bit = tablet_button_bit(raw.button);
+    if (bit == 0) return;  // a button with no meaning here
+  }
+
+  // Position: a bad sample is dropped, except that a tip, button or proximity change must
+  // still happen (else the pen would stay down forever), at the last good position.
   const bool moves_only = raw.kind == RawTabletKind::axis || raw.kind == RawTabletKind::proximity_in;
   if (finite2(raw.x, raw.y)) {
-    tool.pos = clamp_pos(raw.x, raw.y);
+    tool.pos = glm::dvec2(std::clamp(raw.x, 0.0, 1.0), std::clamp(raw.y, 0.0, 1.0));
     tool.has_pos = true;
   } else {
     ++m_rejected;
@@ -104,50 +191,52 @@ void LibinputTranslator::translate(const RawTabletTool& raw, std::vector<Pointer
       warn("tablet tool: non-finite tilt; keeping the last value");
   }
 
+  const std::uint8_t before = tool.held;
+  std::uint8_t held = before;
+  switch (raw.kind) {
+    case RawTabletKind::tip_down: held |= kButtonPrimary; break;
+    case RawTabletKind::tip_up: held &= std::uint8_t(~kButtonPrimary); break;
+    case RawTabletKind::button:
+      held = raw.button_pressed ? std::uint8_t(held | bit) : std::uint8_t(held & ~bit);
+      break;
+    case RawTabletKind::proximity_out: held = 0; break;
+    default: break;
+  }
+  tool.held = held;
+
+  const glm::dvec2 in_view = tablet_to_view(tool.pos, m_placement);
+  const bool inside = m_placement.view_has_pointer && in_view.x >= 0.0 && in_view.x <= 1.0 &&
+                      in_view.y >= 0.0 && in_view.y <= 1.0;
   PointerEvent e;
   e.id = tool.id;
   e.source = PointerSource::pen;
-  e.pos = tool.pos;
+  e.pos = clamp_pos(in_view.x, in_view.y);
   e.time = t;
   e.tilt = tool.tilt;
   e.eraser = raw.eraser;
-  auto emit = [&](PointerPhase phase, bool down) {
+  auto emit = [&](PointerPhase phase, std::uint8_t buttons) {
     e.phase = phase;
-    e.pressure = raw.has_pressure ? tool.pressure : (down ? 1.0f : 0.0f);
+    e.buttons = buttons;
+    const bool tip = (held & kButtonPrimary) != 0;
+    e.pressure = raw.has_pressure ? tool.pressure : (tip ? 1.0f : 0.0f);
     out.push_back(e);
   };
 
-  switch (raw.kind) {
-    case RawTabletKind::proximity_in:
-      emit(PointerPhase::move, tool.down);
-      return;
-    case RawTabletKind::axis:
-      emit(PointerPhase::move, tool.down);
-      return;
-    case RawTabletKind::tip_down:
-      if (tool.down) {
-        emit(PointerPhase::move, true);
-      } else {
-        tool.down = true;
-        emit(PointerPhase::down, true);
-      }
-      return;
-    case RawTabletKind::tip_up:
-      if (tool.down) {
-        tool.down = false;
-        emit(PointerPhase::up, false);
-      }
-      return;
-    case RawTabletKind::proximity_out:
-      // Leaving proximity with the tip still down (a lost tip-up event, a pen lifted
-      // very fast) ends the stroke rather than leaving it open.
-      if (tool.down) {
-        tool.down = false;
-        emit(PointerPhase::up, false);
-      }
-      return;
-    case RawTabletKind::button:
-      return;
+  if (tool.contact) {
+    if (held != 0) {
+      emit(PointerPhase::move, held);
+    } else {
+      tool.contact = false;
+      emit(PointerPhase::up, before);
+    }
+    return;
+  }
+  const bool pressed = (held & ~before) != 0;
+  if (pressed && inside) {
+    tool.contact = true;
+    emit(PointerPhase::down, held);
+  } else if (held == 0 && inside && moves_only) {
+    emit(PointerPhase::move, 0);  // hover
   }
 }
 

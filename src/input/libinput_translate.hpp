@@ -13,24 +13,46 @@
 //   time      seconds since the first event translated; never decreasing (events of two
 //             devices can arrive slightly out of order).
 //   position  libinput's transformed coordinates with width/height 1, i.e. [0,1] of the
-//             output, origin top left; clamped into [0,1] (a pen at a tablet's edge can
-//             report slightly outside).
-//   pressure  clamped to [0,1]; tools without a pressure axis report 1 when down, 0 when
-//             hovering. Tilt in degrees, clamped to [-90,90].
-//   NaN       a sample whose position is not finite is rejected with a warning; a tip or
-//             proximity change with a bad position keeps the last known position (and is
-//             rejected only when there is none); bad pressure or tilt keep the last value.
-//   pen       proximity in and axis motion with the tip up -> "move" for an id that is
-//             not down: a hover, which PalmFilter counts as "pen near"; tip down -> down;
-//             axis with the tip down -> move; tip up -> up; proximity out while down ->
-//             up. Stylus buttons are not mapped to anything yet (no event).
+//             area the tablet covers, origin top left, clamped into [0,1] (a pen at a
+//             tablet's edge can report slightly outside), then placed on the view through
+//             TabletPlacement (below). On a kiosk board the defaults apply: the tablet covers
+//             the screen and the view is the whole screen. On a desktop the tablet covers the
+//             desktop and the view is a window somewhere on it: a position outside the window,
+//             or one where the compositor has the pointer over another window, is not canvas
+//             input (the pen is only in proximity); a contact that started inside and leaves
+//             the window goes on, clamped to the view's edge.
+//   pressure  clamped to [0,1]; tools without a pressure axis report 1 when the tip is
+//             down, 0 otherwise. Tilt in degrees, clamped to [-90,90].
+//   NaN       a sample whose position is not finite is rejected with a warning; a tip,
+//             button or proximity change with a bad position keeps the last known position
+//             (and is rejected only when there is none); bad pressure or tilt keep the last
+//             value.
+//   buttons   the tip is kButtonPrimary; the barrel buttons BTN_STYLUS and BTN_STYLUS2 are
+//             kButtonSecondary and kButtonMiddle, so a barrel-button drag navigates like a
+//             right or middle mouse drag; a puck's BTN_LEFT/RIGHT/MIDDLE map like a mouse's.
+//             Other buttons (BTN_STYLUS3, BTN_SIDE, ...) are ignored.
+//   pen       a contact follows the mouse's rule: it starts ("down") when the tip or a mapped
+//             button is pressed inside the view, its moves carry the buttons held, a button
+//             pressed or released while others are held is a move with the new `buttons`,
+//             and it ends ("up", `buttons` those held just before) when the last is
+//             released or the tool leaves proximity (a lost tip-up, a pen lifted very fast).
+//             Proximity in and axis motion with nothing held, inside the view -> "move" for
+//             an id that is not down (`buttons` 0): a hover, which PalmFilter counts as "pen
+//             near". Buttons pressed outside the view start nothing, even once it moves in.
 //   touch     down/motion/up/cancel per slot; up and cancel carry no coordinates in
 //             libinput, so they use the slot's last position; frame events give nothing.
 //             Motion or up for a slot that is not down is dropped with a warning.
-//             Touch size is 0 (libinput 1.22 exposes no contact ellipse).
+//             Touch size is 0 (libinput 1.22 exposes no contact ellipse). Touch positions
+//             are the screen's (touch is read through libinput on kiosk boards only).
+//   devices   a device that goes away ends its tools' contacts with "cancel".
+//
+// The pointer on a desktop: the compositor also moves its pointer with the pen, and SDL2
+// delivers that pointer as a plain mouse: it cannot tell a tablet from a mouse. The app
+// therefore drops SDL's mouse events while pen_owns_pointer() (see there).
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -64,6 +86,35 @@ struct RawTabletTool {
 
 enum class RawTouchKind : std::uint8_t { down, motion, up, cancel, frame };
 
+// evdev codes of the buttons that are mapped (linux/input-event-codes.h; spelled out so
+// this header needs no kernel header).
+inline constexpr std::uint32_t kEvdevBtnLeft = 0x110;
+inline constexpr std::uint32_t kEvdevBtnRight = 0x111;
+inline constexpr std::uint32_t kEvdevBtnMiddle = 0x112;
+inline constexpr std::uint32_t kEvdevBtnStylus = 0x14b;   // lower barrel button
+inline constexpr std::uint32_t kEvdevBtnStylus2 = 0x14c;  // upper barrel button
+
+// The PointerEvent button bit of a tablet tool's evdev button code; 0 for unmapped ones.
+std::uint8_t tablet_button_bit(std::uint32_t evdev_code);
+
+// A rectangle in desktop coordinates (SDL's screen coordinates: the units of display
+// bounds, window positions and window sizes).
+struct ScreenRect {
+  double x = 0.0, y = 0.0, w = 1.0, h = 1.0;
+};
+
+// Where the view lies on the area the tablet covers. The defaults make the two the same
+// (a kiosk's fullscreen window on the screen the tablet is mapped to).
+struct TabletPlacement {
+  ScreenRect tablet_area;        // what libinput's [0,1] x [0,1] spans
+  ScreenRect view;               // the window
+  bool view_has_pointer = true;  // the compositor has the pointer over the window
+};
+
+// Where `output_pos` (in [0,1] of the tablet area) lands in the view, in [0,1] of the view
+// when inside it (not clamped: outside values tell that the pen is elsewhere).
+glm::dvec2 tablet_to_view(glm::dvec2 output_pos, const TabletPlacement& placement);
+
 struct RawTouch {
   RawTouchKind kind = RawTouchKind::motion;
   std::int32_t slot = 0;    // seat slot
@@ -74,10 +125,36 @@ struct RawTouch {
 
 class LibinputTranslator {
 public:
+  // How long after a tool's last event (tip, button, motion) it still owns the pointer
+  // while it stays in proximity, and how long after it leaves proximity: see
+  // pen_owns_pointer().
+  static constexpr std::uint64_t kPenQuietUsec = 1'000'000;
+  static constexpr std::uint64_t kProximityTrailUsec = 150'000;
+
+  // Replaces the placement used for the following events; a placement with a non-finite
+  // value or an empty rectangle is refused with a warning (the last good one stays).
+  bool set_placement(const TabletPlacement& placement);
+  const TabletPlacement& placement() const { return m_placement; }
+
   void translate(const RawTabletTool& raw, std::vector<PointerEvent>& out);
   void translate(const RawTouch& raw, std::vector<PointerEvent>& out);
   std::vector<PointerEvent> translate(const RawTabletTool& raw);
   std::vector<PointerEvent> translate(const RawTouch& raw);
+  // The device `device` (RawTabletTool::device) went away: its tools' contacts are
+  // cancelled and they are no longer in proximity.
+  void device_removed(std::uint32_t device, std::vector<PointerEvent>& out);
+
+  // Whether the system pointer is the pen's at `now_usec` (libinput's clock: microseconds
+  // of CLOCK_MONOTONIC), so that the SDL mouse events of that pointer are the pen's
+  // duplicates and must be dropped. Proximity is the switch: a tool has a contact open,
+  // or is in proximity and sent an event within kPenQuietUsec, or left proximity within
+  // kProximityTrailUsec (the compositor's last pointer events for the pen are still on
+  // their way to SDL). The quiet limit is for a pen left lying on the tablet within its
+  // proximity range: once it stops producing events, it produces no pointer events either,
+  // and the real mouse works again.
+  bool pen_owns_pointer(std::uint64_t now_usec) const;
+  // Whether any tool is in proximity (a pen outside the window counts).
+  bool pen_in_proximity() const;
 
   // Rejected samples since construction, and the warnings not yet taken (at most
   // kMaxPendingWarnings are kept; the count goes on).
@@ -88,9 +165,14 @@ public:
 private:
   struct Tool {
     std::int32_t id = 0;
-    bool down = false;
+    std::uint32_t device = 0;   // where it was last seen
+    bool in_proximity = false;
+    std::uint8_t held = 0;      // tip and mapped buttons held, PointerEvent bits
+    bool contact = false;       // a contact is open in the view
+    std::uint64_t last_usec = 0;
+    std::optional<std::uint64_t> out_usec;  // when it last left proximity
     bool has_pos = false;
-    glm::vec2 pos{0.0f};
+    glm::dvec2 pos{0.0};  // [0,1] of the tablet area
     float pressure = 0.0f;
     glm::vec2 tilt{0.0f};
   };
@@ -104,6 +186,7 @@ private:
   void warn(std::string message);
   Tool& tool_for(const RawTabletTool& raw);
 
+  TabletPlacement m_placement;
   std::map<ToolKey, Tool> m_tools;
   std::int32_t m_next_pen_id = kFirstPenId;
   std::map<std::int32_t, Slot> m_slots;  // touches down, by slot

@@ -2,6 +2,8 @@
 
 #include <SDL.h>
 
+#include <algorithm>
+
 #include "core/log.hpp"
 
 namespace bs {
@@ -63,6 +65,31 @@ glm::ivec2 SdlWindow::window_size() const {
   int w = 0, h = 0;
   SDL_GetWindowSize(m_window, &w, &h);
   return {w, h};
+}
+
+TabletPlacement SdlWindow::tablet_placement() const {
+  TabletPlacement p;
+  int x = 0, y = 0, w = 0, h = 0;
+  SDL_GetWindowPosition(m_window, &x, &y);  // a fullscreen window: its display's origin
+  SDL_GetWindowSize(m_window, &w, &h);
+  p.view = {double(x), double(y), double(std::max(w, 1)), double(std::max(h, 1))};
+  p.tablet_area = p.view;
+  bool first = true;
+  for (int i = 0, n = SDL_GetNumVideoDisplays(); i < n; ++i) {
+    SDL_Rect b{};
+    if (SDL_GetDisplayBounds(i, &b) != 0 || b.w <= 0 || b.h <= 0) continue;
+    if (first) {
+      p.tablet_area = {double(b.x), double(b.y), double(b.w), double(b.h)};
+      first = false;
+      continue;
+    }
+    ScreenRect& a = p.tablet_area;
+    const double x0 = std::min(a.x, double(b.x)), y0 = std::min(a.y, double(b.y));
+    const double x1 = std::max(a.x + a.w, double(b.x + b.w)), y1 = std::max(a.y + a.h, double(b.y + b.h));
+    a = {x0, y0, x1 - x0, y1 - y0};
+  }
+  p.view_has_pointer = SDL_GetMouseFocus() == m_window;
+  return p;
 }
 
 void SdlWindow::swap() { SDL_GL_SwapWindow(m_window); }

@@ -9,6 +9,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "input/libinput_translate.hpp"
+
 struct SDL_Window;
 
 namespace bs {
@@ -31,6 +33,13 @@ public:
   glm::ivec2 window_size() const;
   void swap();
   std::string video_driver() const;
+  // Where the window lies on the desktop, for a pen tablet read through libinput: the
+  // tablet area is the bounding box of all displays (X servers and the usual Wayland
+  // compositors map an unconfigured tablet onto the whole desktop; with one display it
+  // is that display), the view the window's rectangle, in SDL's screen coordinates;
+  // view_has_pointer says whether SDL has the pointer over this window (not over one
+  // covering it).
+  TabletPlacement tablet_placement() const;
   bool vsync() const { return m_vsync; }
   SDL_Window* handle() const { return m_window; }
 

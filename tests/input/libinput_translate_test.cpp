@@ -1,6 +1,7 @@
 #include "input/libinput_translate.hpp"
 
 #include <cmath>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -147,12 +148,224 @@ TEST(LibinputTranslator, OneIdPerPhysicalTool) {
   EXPECT_EQ(tr.translate(moved)[0].id, ia);
 }
 
-TEST(LibinputTranslator, ButtonsAreIgnored) {
+RawTabletTool button(std::uint64_t usec, std::uint32_t code, bool pressed, double x = 0.5, double y = 0.5) {
+  RawTabletTool r = tool(RawTabletKind::button, usec, x, y, 0.0);
+  r.button = code;
+  r.button_pressed = pressed;
+  return r;
+}
+
+TEST(LibinputTranslator, BarrelButtonsDragLikeRightAndMiddleMouseButtons) {
   LibinputTranslator tr;
-  RawTabletTool r = tool(RawTabletKind::button, kT0, 0.5, 0.5);
-  r.button = 0x14b;
-  r.button_pressed = true;
-  EXPECT_TRUE(tr.translate(r).empty());
+  ASSERT_EQ(tr.translate(tool(RawTabletKind::proximity_in, kT0, 0.5, 0.5, 0.0))[0].buttons, 0)
+      << "a hover holds nothing";
+  // Lower barrel button while hovering: a contact starts, with no tip pressure.
+  auto out = tr.translate(button(kT0 + 1000, kEvdevBtnStylus, true));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::down);
+  EXPECT_EQ(out[0].buttons, kButtonSecondary);
+  EXPECT_EQ(out[0].pressure, 0.0f);
+  const std::int32_t id = out[0].id;
+  out = tr.translate(tool(RawTabletKind::axis, kT0 + 2000, 0.55, 0.5, 0.0));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  EXPECT_EQ(out[0].buttons, kButtonSecondary);
+  // The upper one joins, then the lower one is let go: moves with the new set.
+  out = tr.translate(button(kT0 + 3000, kEvdevBtnStylus2, true, 0.56, 0.5));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  EXPECT_EQ(out[0].buttons, kButtonSecondary | kButtonMiddle);
+  out = tr.translate(button(kT0 + 4000, kEvdevBtnStylus, false, 0.57, 0.5));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  EXPECT_EQ(out[0].buttons, kButtonMiddle);
+  // The last release ends the contact and reports what was held just before.
+  out = tr.translate(button(kT0 + 5000, kEvdevBtnStylus2, false, 0.58, 0.5));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::up);
+  EXPECT_EQ(out[0].buttons, kButtonMiddle);
+  EXPECT_EQ(out[0].id, id);
+  EXPECT_FLOAT_EQ(out[0].pos.x, 0.58f);
+  EXPECT_EQ(tr.translate(tool(RawTabletKind::axis, kT0 + 6000, 0.6, 0.5, 0.0))[0].phase, PointerPhase::move);
+}
+
+TEST(LibinputTranslator, TipAndBarrelButtonMakeOneContact) {
+  LibinputTranslator tr;
+  auto out = tr.translate(tool(RawTabletKind::tip_down, kT0, 0.5, 0.5, 0.4));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::down);
+  EXPECT_EQ(out[0].buttons, kButtonPrimary);
+  out = tr.translate(button(kT0 + 1000, kEvdevBtnStylus, true));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  EXPECT_EQ(out[0].buttons, kButtonPrimary | kButtonSecondary);
+  out = tr.translate(tool(RawTabletKind::tip_up, kT0 + 2000, 0.5, 0.5, 0.0));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move) << "the barrel button still holds the contact";
+  EXPECT_EQ(out[0].buttons, kButtonSecondary);
+  // Leaving proximity with a button held ends the contact.
+  out = tr.translate(tool(RawTabletKind::proximity_out, kT0 + 3000, 0.5, 0.5, 0.0));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::up);
+  EXPECT_EQ(out[0].buttons, kButtonSecondary);
+}
+
+TEST(LibinputTranslator, UnmappedButtonsAreIgnored) {
+  LibinputTranslator tr;
+  for (std::uint32_t code : {0x149u /* BTN_STYLUS3 */, 0x113u /* BTN_SIDE */, 0x100u /* BTN_0 */, 0u}) {
+    EXPECT_TRUE(tr.translate(button(kT0, code, true)).empty()) << code;
+    EXPECT_EQ(tablet_button_bit(code), 0) << code;
+  }
+  EXPECT_EQ(tablet_button_bit(kEvdevBtnLeft), kButtonPrimary);  // a puck's buttons map like a mouse's
+  EXPECT_EQ(tablet_button_bit(kEvdevBtnRight), kButtonSecondary);
+  EXPECT_EQ(tablet_button_bit(kEvdevBtnMiddle), kButtonMiddle);
+  EXPECT_TRUE(tr.translate(button(kT0, kEvdevBtnStylus, false)).empty()) << "a release of nothing held";
+}
+
+// A desktop with two monitors side by side (1920 x 1080 each) that the tablet spans, and
+// an 800 x 600 window on the right one.
+TabletPlacement two_monitors() {
+  TabletPlacement p;
+  p.tablet_area = {0, 0, 3840, 1080};
+  p.view = {2120, 100, 800, 600};
+  return p;
+}
+
+TEST(LibinputTranslator, DesktopPositionsAreMappedFromTheTabletAreaToTheWindow) {
+  const TabletPlacement p = two_monitors();
+  // The tablet's centre is the desktop's centre (1920, 540), left of the window.
+  EXPECT_EQ(tablet_to_view({0.5, 0.5}, p), glm::dvec2((1920.0 - 2120.0) / 800.0, 440.0 / 600.0));
+  // The window's corners.
+  EXPECT_EQ(tablet_to_view({2120.0 / 3840.0, 100.0 / 1080.0}, p), glm::dvec2(0.0, 0.0));
+  const glm::dvec2 far = tablet_to_view({2920.0 / 3840.0, 700.0 / 1080.0}, p);
+  EXPECT_NEAR(far.x, 1.0, 1e-12);
+  EXPECT_NEAR(far.y, 1.0, 1e-12);
+
+  LibinputTranslator tr;
+  ASSERT_TRUE(tr.set_placement(p));
+  const double x = (2120.0 + 0.25 * 800.0) / 3840.0, y = (100.0 + 0.75 * 600.0) / 1080.0;
+  auto out = tr.translate(tool(RawTabletKind::tip_down, kT0, x, y));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].pos.x, 0.25f, 1e-5f);
+  EXPECT_NEAR(out[0].pos.y, 0.75f, 1e-5f);
+}
+
+TEST(LibinputTranslator, OutsideTheWindowThePenIsOnlyInProximity) {
+  LibinputTranslator tr;
+  tr.set_placement(two_monitors());
+  const double left_x = 0.2, inside_x = 2500.0 / 3840.0, y = 0.5;
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::proximity_in, kT0, left_x, y)).empty());
+  EXPECT_TRUE(tr.pen_in_proximity());
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::tip_down, kT0 + 1000, left_x, y)).empty())
+      << "drawing on another window is not ours";
+  // Dragged into the window with the tip down: still nothing, it started elsewhere.
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::axis, kT0 + 2000, inside_x, y)).empty());
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::tip_up, kT0 + 3000, inside_x, y)).empty());
+  // Now hovering inside: a hover; the next tip-down starts a contact.
+  auto out = tr.translate(tool(RawTabletKind::axis, kT0 + 4000, inside_x, y, 0.0));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  ASSERT_EQ(tr.translate(tool(RawTabletKind::tip_down, kT0 + 5000, inside_x, y))[0].phase, PointerPhase::down);
+  // A stroke that leaves the window goes on along the window's edge until the tip lifts.
+  out = tr.translate(tool(RawTabletKind::axis, kT0 + 6000, left_x, 0.01));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+  EXPECT_EQ(out[0].pos, glm::vec2(0.0f, 0.0f));
+  out = tr.translate(tool(RawTabletKind::tip_up, kT0 + 7000, left_x, 0.01));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::up);
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::axis, kT0 + 8000, left_x, y)).empty());
+}
+
+TEST(LibinputTranslator, WherePointerIsOverAnotherWindowThePenIsNotOurs) {
+  LibinputTranslator tr;
+  TabletPlacement p = two_monitors();
+  p.view_has_pointer = false;  // another window covers ours there
+  tr.set_placement(p);
+  const double x = 2500.0 / 3840.0;
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::proximity_in, kT0, x, 0.3)).empty());
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::tip_down, kT0 + 1000, x, 0.3)).empty());
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::tip_up, kT0 + 2000, x, 0.3)).empty());
+  // A contact that started over our window keeps going when the pointer leaves it.
+  p.view_has_pointer = true;
+  tr.set_placement(p);
+  ASSERT_EQ(tr.translate(tool(RawTabletKind::tip_down, kT0 + 3000, x, 0.3)).size(), 1u);
+  p.view_has_pointer = false;
+  tr.set_placement(p);
+  auto out = tr.translate(tool(RawTabletKind::axis, kT0 + 4000, x, 0.31));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].phase, PointerPhase::move);
+}
+
+TEST(LibinputTranslator, BadPlacementsAreRefused) {
+  LibinputTranslator tr;
+  const TabletPlacement good = two_monitors();
+  ASSERT_TRUE(tr.set_placement(good));
+  for (int i = 0; i < 4; ++i) {
+    TabletPlacement bad = good;
+    if (i == 0) bad.view.w = 0;
+    if (i == 1) bad.tablet_area.h = -5;
+    if (i == 2) bad.view.x = std::nan("");
+    if (i == 3) bad.tablet_area.w = INFINITY;
+    EXPECT_FALSE(tr.set_placement(bad)) << i;
+  }
+  EXPECT_EQ(tr.placement().view.w, good.view.w);
+  EXPECT_EQ(tr.placement().tablet_area.h, good.tablet_area.h);
+  const auto warnings = tr.take_warnings();
+  ASSERT_EQ(warnings.size(), 4u);
+  EXPECT_NE(warnings[0].find("placement refused"), std::string::npos);
+}
+
+TEST(LibinputTranslator, ProximityIsTheSwitchForTheSdlPointer) {
+  LibinputTranslator tr;
+  EXPECT_FALSE(tr.pen_owns_pointer(kT0));
+  tr.translate(tool(RawTabletKind::proximity_in, kT0, 0.5, 0.5, 0.0));
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 + 10'000));
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 - 10)) << "a clock read just before the event";
+  // A pen resting in proximity, sending nothing, hands the pointer back.
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 + LibinputTranslator::kPenQuietUsec - 1));
+  EXPECT_FALSE(tr.pen_owns_pointer(kT0 + LibinputTranslator::kPenQuietUsec));
+  EXPECT_TRUE(tr.pen_in_proximity());
+  // ... unless it has a contact open.
+  tr.translate(tool(RawTabletKind::tip_down, kT0 + 2'000'000, 0.5, 0.5));
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 + 60'000'000));
+  tr.translate(tool(RawTabletKind::tip_up, kT0 + 3'000'000, 0.5, 0.5));
+  // Out of proximity: a short trail for the compositor's events still on their way.
+  tr.translate(tool(RawTabletKind::proximity_out, kT0 + 3'100'000, 0.5, 0.5));
+  EXPECT_FALSE(tr.pen_in_proximity());
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 + 3'100'000 + LibinputTranslator::kProximityTrailUsec - 1));
+  EXPECT_FALSE(tr.pen_owns_pointer(kT0 + 3'100'000 + LibinputTranslator::kProximityTrailUsec));
+  // Outside the window the pen still moves the pointer: it still owns it.
+  tr.set_placement(two_monitors());
+  EXPECT_TRUE(tr.translate(tool(RawTabletKind::proximity_in, kT0 + 4'000'000, 0.1, 0.1)).empty());
+  EXPECT_TRUE(tr.pen_owns_pointer(kT0 + 4'000'001));
+}
+
+TEST(LibinputTranslator, AnUnpluggedTabletCancelsItsContactAndLeavesProximity) {
+  LibinputTranslator tr;
+  RawTabletTool a = tool(RawTabletKind::tip_down, kT0, 0.4, 0.4);
+  a.tool_serial = 0;  // identified by its tablet
+  a.device = 3;
+  RawTabletTool b = a;
+  b.device = 4;
+  b.kind = RawTabletKind::proximity_in;
+  const std::int32_t id = tr.translate(a)[0].id;
+  tr.translate(b);
+  std::vector<PointerEvent> out;
+  tr.device_removed(3, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].id, id);
+  EXPECT_EQ(out[0].phase, PointerPhase::cancel);
+  EXPECT_EQ(out[0].pos, glm::vec2(0.4f, 0.4f));
+  EXPECT_TRUE(tr.pen_in_proximity()) << "the other tablet's pen is still there";
+  out.clear();
+  tr.device_removed(4, out);
+  EXPECT_TRUE(out.empty());
+  EXPECT_FALSE(tr.pen_in_proximity());
+  EXPECT_FALSE(tr.pen_owns_pointer(kT0 + 10'000'000));
+  // The pen coming back on a new tablet starts afresh.
+  a.device = 5;
+  EXPECT_EQ(tr.translate(a)[0].phase, PointerPhase::down);
 }
 
 TEST(LibinputTranslator, TimeIsRelativeAndNeverDecreases) {
