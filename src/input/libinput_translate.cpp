@@ -51,6 +51,29 @@ std::uint8_t tablet_button_bit(std::uint32_t evdev_code) {
   }
 }
 
+namespace {
+
+bool good_rect(const ScreenRect& r) {
+  return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.w) && std::isfinite(r.h) && r.w > 0.0 &&
+         r.h > 0.0;
+}
+
+}  // namespace
+
+ScreenRect desktop_tablet_area(std::span<const ScreenRect> displays, const ScreenRect& fallback) {
+  bool any = false;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  for (const ScreenRect& d : displays) {
+    if (!good_rect(d)) continue;
+    x0 = any ? std::min(x0, d.x) : d.x;
+    y0 = any ? std::min(y0, d.y) : d.y;
+    x1 = any ? std::max(x1, d.x + d.w) : d.x + d.w;
+    y1 = any ? std::max(y1, d.y + d.h) : d.y + d.h;
+    any = true;
+  }
+  return any ? ScreenRect{x0, y0, x1 - x0, y1 - y0} : fallback;
+}
+
 glm::dvec2 tablet_to_view(glm::dvec2 output_pos, const TabletPlacement& placement) {
   const ScreenRect& a = placement.tablet_area;
   const ScreenRect& v = placement.view;
@@ -59,11 +82,7 @@ glm::dvec2 tablet_to_view(glm::dvec2 output_pos, const TabletPlacement& placemen
 }
 
 bool LibinputTranslator::set_placement(const TabletPlacement& p) {
-  auto good = [](const ScreenRect& r) {
-    return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.w) && std::isfinite(r.h) &&
-           r.w > 0.0 && r.h > 0.0;
-  };
-  if (!good(p.tablet_area) || !good(p.view)) {
+  if (!good_rect(p.tablet_area) || !good_rect(p.view)) {
     warn("tablet placement refused (tablet area " + format_double(p.tablet_area.w) + " x " +
          format_double(p.tablet_area.h) + ", view " + format_double(p.view.w) + " x " +
          format_double(p.view.h) + " at " + format_double(p.view.x) + ", " + format_double(p.view.y) +

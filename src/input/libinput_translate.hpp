@@ -53,6 +53,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -110,6 +111,12 @@ struct TabletPlacement {
   ScreenRect view;               // the window
   bool view_has_pointer = true;  // the compositor has the pointer over the window
 };
+
+// The tablet area of a desktop: the bounding box of its displays (X servers and the usual
+// Wayland compositors map a tablet that has not been configured onto the whole desktop;
+// with one display that is the display). Empty or non-finite displays are skipped;
+// `fallback` when none is left.
+ScreenRect desktop_tablet_area(std::span<const ScreenRect> displays, const ScreenRect& fallback);
 
 // Where `output_pos` (in [0,1] of the tablet area) lands in the view, in [0,1] of the view
 // when inside it (not clamped: outside values tell that the pen is elsewhere).

@@ -3,6 +3,7 @@
 #include <SDL.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "core/log.hpp"
 
@@ -73,21 +74,12 @@ TabletPlacement SdlWindow::tablet_placement() const {
   SDL_GetWindowPosition(m_window, &x, &y);  // a fullscreen window: its display's origin
   SDL_GetWindowSize(m_window, &w, &h);
   p.view = {double(x), double(y), double(std::max(w, 1)), double(std::max(h, 1))};
-  p.tablet_area = p.view;
-  bool first = true;
+  std::vector<ScreenRect> displays;
   for (int i = 0, n = SDL_GetNumVideoDisplays(); i < n; ++i) {
     SDL_Rect b{};
-    if (SDL_GetDisplayBounds(i, &b) != 0 || b.w <= 0 || b.h <= 0) continue;
-    if (first) {
-      p.tablet_area = {double(b.x), double(b.y), double(b.w), double(b.h)};
-      first = false;
-      continue;
-    }
-    ScreenRect& a = p.tablet_area;
-    const double x0 = std::min(a.x, double(b.x)), y0 = std::min(a.y, double(b.y));
-    const double x1 = std::max(a.x + a.w, double(b.x + b.w)), y1 = std::max(a.y + a.h, double(b.y + b.h));
-    a = {x0, y0, x1 - x0, y1 - y0};
+    if (SDL_GetDisplayBounds(i, &b) == 0) displays.push_back({double(b.x), double(b.y), double(b.w), double(b.h)});
   }
+  p.tablet_area = desktop_tablet_area(displays, p.view);
   p.view_has_pointer = SDL_GetMouseFocus() == m_window;
   return p;
 }

@@ -34,11 +34,9 @@ public:
   void swap();
   std::string video_driver() const;
   // Where the window lies on the desktop, for a pen tablet read through libinput: the
-  // tablet area is the bounding box of all displays (X servers and the usual Wayland
-  // compositors map an unconfigured tablet onto the whole desktop; with one display it
-  // is that display), the view the window's rectangle, in SDL's screen coordinates;
-  // view_has_pointer says whether SDL has the pointer over this window (not over one
-  // covering it).
+  // tablet area is desktop_tablet_area() of all displays, the view the window's
+  // rectangle, in SDL's screen coordinates; view_has_pointer says whether SDL has the
+  // pointer over this window (not over one covering it).
   TabletPlacement tablet_placement() const;
   bool vsync() const { return m_vsync; }
   SDL_Window* handle() const { return m_window; }

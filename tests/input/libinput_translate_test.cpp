@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -248,6 +249,29 @@ TEST(LibinputTranslator, DesktopPositionsAreMappedFromTheTabletAreaToTheWindow) 
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(out[0].pos.x, 0.25f, 1e-5f);
   EXPECT_NEAR(out[0].pos.y, 0.75f, 1e-5f);
+}
+
+TEST(LibinputTranslator, TheDesktopTabletAreaIsTheBoundingBoxOfTheDisplays) {
+  const ScreenRect fallback{10, 20, 300, 200};
+  // Side by side, the right one taller and lower; a display left of the origin.
+  const std::vector<ScreenRect> displays = {{0, 0, 1920, 1080}, {1920, 200, 1080, 1920}, {-1280, 0, 1280, 1024}};
+  const ScreenRect a = desktop_tablet_area(displays, fallback);
+  EXPECT_EQ(a.x, -1280);
+  EXPECT_EQ(a.y, 0);
+  EXPECT_EQ(a.w, 1280 + 1920 + 1080);
+  EXPECT_EQ(a.h, 2120);
+  const ScreenRect one = desktop_tablet_area(std::vector<ScreenRect>{{1920, 0, 2560, 1440}}, fallback);
+  EXPECT_EQ(one.x, 1920);
+  EXPECT_EQ(one.w, 2560);
+  // Broken entries are skipped; none left gives the fallback.
+  const std::vector<ScreenRect> broken = {{0, 0, 0, 1080}, {std::nan(""), 0, 100, 100}, {5, 5, -3, 4}};
+  EXPECT_EQ(desktop_tablet_area(broken, fallback).w, fallback.w);
+  EXPECT_EQ(desktop_tablet_area({}, fallback).x, fallback.x);
+  std::vector<ScreenRect> mixed = broken;
+  mixed.push_back({100, 50, 800, 600});
+  const ScreenRect m = desktop_tablet_area(mixed, fallback);
+  EXPECT_EQ(m.x, 100);
+  EXPECT_EQ(m.h, 600);
 }
 
 TEST(LibinputTranslator, OutsideTheWindowThePenIsOnlyInProximity) {
