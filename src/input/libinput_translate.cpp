@@ -11,6 +11,10 @@ namespace {
 
 bool finite2(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
 
+bool good_rect(const ScreenRect& r) {
+  return finite2(r.x, r.y) && finite2(r.w, r.h) && r.w > 0.0 && r.h > 0.0;
+}
+
 glm::vec2 clamp_pos(double x, double y) {
   return glm::vec2(float(std::clamp(x, 0.0, 1.0)), float(std::clamp(y, 0.0, 1.0)));
 }
@@ -51,15 +55,6 @@ std::uint8_t tablet_button_bit(std::uint32_t evdev_code) {
   }
 }
 
-namespace {
-
-bool good_rect(const ScreenRect& r) {
-  return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.w) && std::isfinite(r.h) && r.w > 0.0 &&
-         r.h > 0.0;
-}
-
-}  // namespace
-
 ScreenRect desktop_tablet_area(std::span<const ScreenRect> displays, const ScreenRect& fallback) {
   bool any = false;
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -83,6 +78,9 @@ glm::dvec2 tablet_to_view(glm::dvec2 output_pos, const TabletPlacement& placemen
 
 bool LibinputTranslator::set_placement(const TabletPlacement& p) {
   if (!good_rect(p.tablet_area) || !good_rect(p.view)) {
+    // Set every frame: say it once until a good one comes.
+    if (m_placement_refused) return false;
+    m_placement_refused = true;
     warn("tablet placement refused (tablet area " + format_double(p.tablet_area.w) + " x " +
          format_double(p.tablet_area.h) + ", view " + format_double(p.view.w) + " x " +
          format_double(p.view.h) + " at " + format_double(p.view.x) + ", " + format_double(p.view.y) +
@@ -90,6 +88,7 @@ bool LibinputTranslator::set_placement(const TabletPlacement& p) {
     return false;
   }
   m_placement = p;
+  m_placement_refused = false;
   return true;
 }
 

@@ -139,7 +139,8 @@ public:
   static constexpr std::uint64_t kProximityTrailUsec = 150'000;
 
   // Replaces the placement used for the following events; a placement with a non-finite
-  // value or an empty rectangle is refused with a warning (the last good one stays).
+  // value or an empty rectangle is refused (the last good one stays), with a warning for
+  // the first of a run of refusals.
   bool set_placement(const TabletPlacement& placement);
   const TabletPlacement& placement() const { return m_placement; }
 
@@ -194,6 +195,7 @@ private:
   Tool& tool_for(const RawTabletTool& raw);
 
   TabletPlacement m_placement;
+  bool m_placement_refused = false;  // the last placement offered was refused (and said so)
   std::map<ToolKey, Tool> m_tools;
   std::int32_t m_next_pen_id = kFirstPenId;
   std::map<std::int32_t, Slot> m_slots;  // touches down, by slot

@@ -332,12 +332,21 @@ TEST(LibinputTranslator, BadPlacementsAreRefused) {
     if (i == 2) bad.view.x = std::nan("");
     if (i == 3) bad.tablet_area.w = INFINITY;
     EXPECT_FALSE(tr.set_placement(bad)) << i;
+    EXPECT_EQ(tr.placement().view.w, good.view.w);
+    EXPECT_EQ(tr.placement().tablet_area.h, good.tablet_area.h);
+    const auto warnings = tr.take_warnings();
+    ASSERT_EQ(warnings.size(), 1u) << i;
+    EXPECT_NE(warnings[0].find("placement refused"), std::string::npos);
+    // Offered every frame, the same refusal is said once, until a good one comes.
+    for (int frame = 0; frame < 100; ++frame) EXPECT_FALSE(tr.set_placement(bad));
+    EXPECT_TRUE(tr.take_warnings().empty());
+    EXPECT_TRUE(tr.set_placement(good));
   }
-  EXPECT_EQ(tr.placement().view.w, good.view.w);
-  EXPECT_EQ(tr.placement().tablet_area.h, good.tablet_area.h);
-  const auto warnings = tr.take_warnings();
-  ASSERT_EQ(warnings.size(), 4u);
-  EXPECT_NE(warnings[0].find("placement refused"), std::string::npos);
+  // Positions keep following the good placement.
+  const auto out = tr.translate(tool(RawTabletKind::tip_down, kT0, (2120.0 + 400.0) / 3840.0, (100.0 + 300.0) / 1080.0));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].pos.x, 0.5f, 1e-5f);
+  EXPECT_NEAR(out[0].pos.y, 0.5f, 1e-5f);
 }
 
 TEST(LibinputTranslator, ProximityIsTheSwitchForTheSdlPointer) {
