@@ -2,6 +2,9 @@
 
 #include <SDL.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "core/log.hpp"
 
 namespace bs {
@@ -63,6 +66,22 @@ glm::ivec2 SdlWindow::window_size() const {
   int w = 0, h = 0;
   SDL_GetWindowSize(m_window, &w, &h);
   return {w, h};
+}
+
+TabletPlacement SdlWindow::tablet_placement() const {
+  TabletPlacement p;
+  int x = 0, y = 0, w = 0, h = 0;
+  SDL_GetWindowPosition(m_window, &x, &y);  // a fullscreen window: its display's origin
+  SDL_GetWindowSize(m_window, &w, &h);
+  p.view = {double(x), double(y), double(std::max(w, 1)), double(std::max(h, 1))};
+  std::vector<ScreenRect> displays;
+  for (int i = 0, n = SDL_GetNumVideoDisplays(); i < n; ++i) {
+    SDL_Rect b{};
+    if (SDL_GetDisplayBounds(i, &b) == 0) displays.push_back({double(b.x), double(b.y), double(b.w), double(b.h)});
+  }
+  p.tablet_area = desktop_tablet_area(displays, p.view);
+  p.view_has_pointer = SDL_GetMouseFocus() == m_window;
+  return p;
 }
 
 void SdlWindow::swap() { SDL_GL_SwapWindow(m_window); }
