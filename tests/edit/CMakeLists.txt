@@ -6,6 +6,7 @@ add_executable(test_edit
   action_vocabulary_test.cpp
   tool_table_test.cpp
   navigation_test.cpp
+  story_test.cpp
   region_brush_test.cpp
   shape_placement_test.cpp
 )
