@@ -6,7 +6,10 @@ paints a side branch that blends into it, comes back to the front and paints red
 white blood cells inside the vessel, each committed by lifting the pen for a moment. Then
 the vessel is filled with clones of those cells (the fill tool), and collagen and elastin
 fibres are sketched in the texture tool's frame and grown into the endless field around
-the vessel.
+the vessel. The story starts (paper 5): bacteria painted in the tissue below the vessel
+wander (random motion is theirs by default), an arrow drawn from a white blood cell - fast
+out of the vessel, slowly toward the bacteria - is its trajectory, and the story plays
+while the fibres are sketched.
 
 Later capabilities extend this script (flow, the cut, the story) rather than starting
 another. Run: python3 content/traces/make_case_study.py"""
@@ -63,6 +66,24 @@ act("tool.fill")
 vx, vy = vessel_axis(0.45)
 stroke([(0.14 + 0.74 * 0.45, vy), (0.14 + 0.74 * 0.45, vy)], pressure=0.6)
 act("fill.run", pause=0.4)
+
+# The story (paper 5). Bacteria in the tissue below the vessel: short dabs, each a shape
+# of its own that wanders once the story plays.
+act("tool.brush")
+act("shape.category", "bacterium")
+for bx, by in ((0.56, 0.80), (0.66, 0.85), (0.75, 0.79)):
+    stroke(path(lambda s: (bx + 0.03 * s, by + 0.008 * s), 10), pressure=0.45)
+    commit_pause()
+# The arrow (paper 5.1, Figure 6): from the white cell at x = 0.29, drawn fast down out of
+# the vessel, then slowly toward the bacteria. It is sampled by drawing time: the cell
+# moves about three times faster along the first part than along the second.
+act("tool.arrow")
+wx = 0.29
+wy = vessel_axis((wx - 0.14) / 0.74)[1] + 0.02
+fast = path(lambda s: (wx + 0.04 * s, wy + 0.16 * s), 12)
+slow = path(lambda s: (wx + 0.04 + 0.22 * s, wy + 0.16 + 0.05 * s), 48)
+stroke(fast + slow[1:], pressure=0.6, rate=60)
+act("timeline.play", pause=0.2)
 
 # The collagen fibres around the vessel (paper 4.1): a small exemplar sketched in the
 # texture tool's frame (centred, half the view high: x in [0.344, 0.656], y in [0.25, 0.75]),

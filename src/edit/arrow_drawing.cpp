@@ -45,7 +45,7 @@ ToolOverlay::Guide arrow_guide(const Trajectory& t, float width, bool selected) 
   glm::vec3 side = glm::cross(back, glm::vec3(0, 0, 1));
   if (glm::length(side) < 1e-3f) side = glm::cross(back, glm::vec3(0, 1, 0));
   side = glm::normalize(side);
-  const float barb = 6.0f * width;
+  const float barb = 5.0f * width;
   const float c = std::cos(0.49f), s = std::sin(0.49f);
   for (float sign : {1.0f, -1.0f}) {
     synth::Stroke3D b;
@@ -57,10 +57,9 @@ ToolOverlay::Guide arrow_guide(const Trajectory& t, float width, bool selected) 
   return g;
 }
 
-float arrow_width(const std::vector<anim::SimElement>& elements, const ElementRef& ref) {
-  for (const anim::SimElement& e : elements)
-    if (e.ref == ref && e.radius > 0.0f) return 0.18f * e.radius;
-  return 0.5f;
+float arrow_width(const Trajectory& t, const Camera& cam) {
+  const float depth = glm::dot(t.origin - cam.eye(), cam.forward());
+  return kArrowWidth * cam.world_per_view_height(std::max(depth, Camera::kMinDistance));
 }
 
 float arrow_view_distance(const Trajectory& t, const Camera& cam, glm::vec2 p) {

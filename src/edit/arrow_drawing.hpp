@@ -17,9 +17,10 @@ inline constexpr std::uint32_t kArrowGuideIdBase = 1000;  // guide ids: kArrowGu
 // `width` in world units (the arrow's ribbon); `selected` draws it in the highlight colour.
 ToolOverlay::Guide arrow_guide(const Trajectory& t, float width, bool selected);
 
-// The ribbon width of an element's arrows: a fraction of the element's radius, so an arrow
-// reads at the element's scale.
-float arrow_width(const std::vector<anim::SimElement>& elements, const ElementRef& element);
+// The ribbon width of an arrow seen through `cam`: kArrowWidth view heights at the depth
+// where it starts, so arrows read alike at any zoom.
+inline constexpr float kArrowWidth = 0.004f;
+float arrow_width(const Trajectory& t, const Camera& cam);
 
 // Distance in view widths from a view position to the arrow's path as seen by `cam`
 // (infinity when it is behind the camera), for picking an arrow.

@@ -254,7 +254,7 @@ ToolOverlay Editor::overlay() const {
   if (!m_timeline.editing()) return out;  // play mode shows the story, not its making
   // Trajectories show as arrows while editing, whatever the tool.
   for (const Trajectory& t : m_doc.trajectories)
-    out.guides.push_back(arrow_guide(t, arrow_width(m_story.elements(), t.element), false));
+    out.guides.push_back(arrow_guide(t, arrow_width(t, m_camera), false));
   if (Tool* t = current()) t->overlay(*this, out);
   return out;
 }

@@ -61,9 +61,16 @@ std::optional<ElementPick> pick_element(const EditContext& ctx, glm::vec2 view_p
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
     return a.distance != b.distance ? a.distance < b.distance : a.pick.index < b.pick.index;
   });
-  for (const Hit& h : hits)
-    if (!h.translucent) return h.pick;
-  return hits.front().pick;
+  // The first opaque element hit; before it, a translucent element that is smaller than
+  // the others hit (a white cell, itself translucent, inside a vessel) wins over its
+  // container's wall.
+  const Hit* best = nullptr;
+  for (const Hit& h : hits) {
+    const float r = elements[h.pick.index].radius;
+    if (!best || r < elements[best->pick.index].radius) best = &h;
+    if (!h.translucent) break;
+  }
+  return best->pick;
 }
 
 }  // namespace bs

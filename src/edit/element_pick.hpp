@@ -3,7 +3,8 @@
 // state at the playhead): shapes by their fields (painted) or meshes (imported), clones by
 // their source's, carried by the clone's placement and the element's motion. Translucent
 // shapes (containers: vessels, skin) are seen through when something else is hit behind
-// them, so a tap on a cell inside a vessel picks the cell, not the vessel's wall.
+// them, so a tap on a cell inside a vessel picks the cell, not the vessel's wall: of the
+// elements hit up to (and with) the first opaque one, the smallest.
 #include <cstddef>
 #include <optional>
 

@@ -209,7 +209,7 @@ void ArrowTool::overlay(const EditContext& ctx, ToolOverlay& out) const {
   // The editor draws every arrow while editing; the selected one is drawn again, highlighted.
   for (const Trajectory& t : ctx.document().trajectories)
     if (t.id == m_selected) {
-      ToolOverlay::Guide g = arrow_guide(t, 1.4f * arrow_width(ctx.story_elements(), t.element), true);
+      ToolOverlay::Guide g = arrow_guide(t, 1.4f * arrow_width(t, ctx.camera()), true);
       g.id += 1u << 20;  // its own guide id, over the plain one
       out.guides.push_back(std::move(g));
     }
