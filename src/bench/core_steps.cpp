@@ -7,6 +7,7 @@
 #include "core/sim_clock.hpp"
 #include "edit/action_vocabulary.hpp"
 #include "input/palm_filter.hpp"
+#include "story/story_player.hpp"
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
 #include "core/job_pool.hpp"
@@ -45,10 +46,8 @@ Trace load_bundled(const char* rel) {
   return std::move(*t);
 }
 
-// The bundled case study's document, as the person made it: regions placed in 3D,
-// exemplars, fills (user input; no skeleton, mesh or synthesized stroke is kept).
-Document case_study_document() {
-  Editor editor;
+// The bundled case study replayed into `editor`.
+void replay_case_study(Editor& editor) {
   TracePlayer player(load_bundled("traces/case_study.json"));
   SimClock clock;
   while (!player.finished() || clock.now() < player.end_time() + 1.0) {
@@ -61,8 +60,29 @@ Document case_study_document() {
     editor.step(clock.now(), kSimStep);
     clock.advance();
   }
+}
+
+// The bundled case study's document, as the person made it: regions placed in 3D,
+// exemplars, fills (user input; no skeleton, mesh or synthesized stroke is kept).
+Document case_study_document() {
+  Editor editor;
+  replay_case_study(editor);
   return editor.document();
 }
+
+// The case study's story: its elements (shapes and clones, with their motions) from an
+// editor kept alive for the elements' pointers into its document and fields.
+struct StoryInput {
+  Editor editor;
+  std::vector<anim::SimElement> elements;
+  StoryInput() {
+    replay_case_study(editor);
+    elements = editor.story_elements();
+    std::size_t moving = 0;
+    for (const auto& e : elements) moving += e.motion || !e.trajectories.empty();
+    if (moving == 0) throw std::runtime_error("the case study's story moves nothing");
+  }
+};
 
 std::vector<Shape> case_study_shapes() { return case_study_document().shapes; }
 
@@ -144,6 +164,38 @@ void register_core_steps(Registry& registry) {
                   in->geometry.wait_idle();
                   in->geometry.collect();
                   return std::function<void()>([in] { (void)fill_once(*in); });
+                }});
+  registry.add({"story step",
+                "one simulation step of the case study's story: every element (shapes and clones), bacteria "
+                "wandering, the white cell on its arrow",
+                [] {
+                  auto in = std::make_shared<StoryInput>();
+                  auto player = std::make_shared<StoryPlayer>(kSimStep);
+                  player->set_scene(in->elements, in->editor.document().events, 1);
+                  return std::function<void()>([in, player] { player->state_at(player->current().step + 1); });
+                },
+                101});
+  registry.add({"seek (60 s story, cold)",
+                "the case study's story from rest to 60 s, no snapshot yet (what seeking far costs the first time)",
+                [] {
+                  auto in = std::make_shared<StoryInput>();
+                  return std::function<void()>([in] {
+                    StoryPlayer player(kSimStep);
+                    player.set_scene(in->elements, in->editor.document().events, 1);
+                    player.state_at(std::int64_t(60 * kSimHz));
+                  });
+                }});
+  registry.add({"seek (60 s story, back)",
+                "a seek back to 33.3 s in a 60 s story already played: from the nearest snapshot",
+                [] {
+                  auto in = std::make_shared<StoryInput>();
+                  auto player = std::make_shared<StoryPlayer>(kSimStep);
+                  player->set_scene(in->elements, in->editor.document().events, 1);
+                  player->state_at(std::int64_t(60 * kSimHz));
+                  return std::function<void()>([player] {
+                    player->state_at(std::int64_t(60 * kSimHz));
+                    player->state_at(std::int64_t(33.3 * kSimHz));
+                  });
                 }});
   registry.add({"trace replay (demo, core)",
                 "replay the demo trace's events through palm rejection and the editor, no drawing",
