@@ -1,5 +1,8 @@
 #include "app/cli.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 #include <charconv>
 
 namespace bs::app {
@@ -36,7 +39,12 @@ options:
   --screenshot PNG    save the frame after the replay ends (then exit)
   --frames DIR        save the frames of the replay as DIR/frame_NNNNN.png
   --fps N             frames saved per simulated second with --frames (default 30)
-  --export-gltf GLB   export the scene as binary glTF after the replay ends
+  --export-gltf GLB   export the scene as binary glTF after the replay ends (with the story's
+                      motion as animations)
+  --scene FILE        load a scene file (docs/scene-format.md) before the replay
+  --play SECONDS      then play the story that long in play mode (with --frames: the frames
+                      of the played story only, for a video)
+  --play-from SECONDS where the played story starts (default 0)
   --verbose           more messages
   --help, --version
 exit status: 0 success, 1 runtime failure, 2 bad command line or bad input file
@@ -76,6 +84,21 @@ std::expected<Options, std::string> parse_cli(const std::vector<std::string>& ar
       auto n = parse_int(*v);
       if (!n || *n < 1 || *n > 60) return std::unexpected("option --fps: '" + *v + "' is not a whole number from 1 to 60");
       o.frame_rate = *n;
+    } else if (a == "--play" || a == "--play-from") {
+      auto v = value("a number of seconds");
+      if (!v) return std::unexpected(v.error());
+      char* end = nullptr;
+      const double s = std::strtod(v->c_str(), &end);
+      if (end == v->c_str() || *end != '\0' || !std::isfinite(s) || s < 0.0 || s > 24 * 3600.0 ||
+          (a == "--play" && !(s > 0.0)))
+        return std::unexpected("option " + a + ": '" + *v + "' is not a number of seconds" +
+                               (a == "--play" ? " above 0" : " from 0") + " up to a day");
+      if (a == "--play") o.play_seconds = s;
+      else o.play_from = s;
+    } else if (a == "--scene") {
+      auto v = value("a file name");
+      if (!v) return std::unexpected(v.error());
+      o.scene = *v;
     } else if (a == "--replay" || a == "--record" || a == "--screenshot" || a == "--frames" || a == "--export-gltf") {
       auto v = value("a file name");
       if (!v) return std::unexpected(v.error());
@@ -87,6 +110,7 @@ std::expected<Options, std::string> parse_cli(const std::vector<std::string>& ar
   }
   if ((!o.screenshot.empty() || !o.frames.empty()) && o.replay.empty() && !o.headless)
     return std::unexpected("--screenshot and --frames need --replay or --headless");
+  if (o.play_seconds && !o.headless) return std::unexpected("--play needs --headless (it renders the story to --frames)");
   return o;
 }
 

@@ -22,6 +22,9 @@ struct Options {
   std::string frames;                   // --frames DIR: the frames of the replay
   int frame_rate = 30;                  // --fps N: frames written per simulated second
   std::string export_gltf;              // --export-gltf OUT.glb, after the replay ends
+  std::string scene;                    // --scene FILE: a scene file loaded at the start
+  std::optional<double> play_seconds;   // --play SECONDS: play the story that long (after the replay)
+  double play_from = 0.0;               // --play-from SECONDS: where the played story starts
   bool verbose = false;
 };
 

@@ -1,11 +1,14 @@
 #include "app/headless.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "app/frame.hpp"
 #include "app/load_trace_or_report.hpp"
 #include "core/log.hpp"
+#include "core/sim_clock.hpp"
+#include "input/number_text.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/png_io.hpp"
@@ -52,6 +55,10 @@ int run_headless(const Options& o) {
 
   Session session(size, true);
   if (!o.record.empty()) session.start_recording(o.record);
+  if (!o.scene.empty() && !session.editor().apply(ActionEvent{"scene.load", o.scene, 0.0})) {
+    log::error("cannot load the scene " + o.scene + " (see the message above)");
+    return 2;
+  }
   if (trace) session.start_replay(std::move(*trace));
 
   if (!o.frames.empty()) {
@@ -68,14 +75,31 @@ int run_headless(const Options& o) {
   int frame_index = 0;
   int written = 0;
   target.bind();
+  const bool replay_frames = !o.frames.empty() && !o.play_seconds;
+  auto write_frame = [&]() {
+    draw_session(renderer, session, size);
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%05d.png", frame_index++);
+    if (!save_frame(target, size, std::filesystem::path(o.frames) / name)) return false;
+    ++written;
+    return true;
+  };
   while (session.replay_active() && !session.replay_finished()) {
     session.step();
-    if (!o.frames.empty() && session.steps() % steps_per_frame == 0) {
-      draw_session(renderer, session, size);
-      char name[64];
-      std::snprintf(name, sizeof name, "frame_%05d.png", frame_index++);
-      if (!save_frame(target, size, std::filesystem::path(o.frames) / name)) return 1;
-      ++written;
+    if (replay_frames && session.steps() % steps_per_frame == 0) {
+      if (!write_frame()) return 1;
+    }
+  }
+  if (o.play_seconds) {
+    // The story as a visitor sees it: play mode, from the chosen time, frames on the
+    // simulation clock (a frame every steps_per_frame steps, the first at the start).
+    Editor& editor = session.editor();
+    editor.apply(ActionEvent{"timeline.seek", format_double(o.play_from), session.now()});
+    editor.apply(ActionEvent{"mode.play", "", session.now()});
+    const std::int64_t steps = std::int64_t(std::llround(*o.play_seconds * kSimHz));
+    for (std::int64_t k = 0; k <= steps; ++k) {
+      if (!o.frames.empty() && k % steps_per_frame == 0 && !write_frame()) return 1;
+      if (k < steps) session.step();
     }
   }
   draw_session(renderer, session, size);
