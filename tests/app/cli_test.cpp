@@ -42,6 +42,25 @@ TEST(Cli, RefusesBadInputWithTheOptionNamed) {
   }
 }
 
+TEST(Cli, PlayRendersAStoryHeadless) {
+  auto o = parse_cli({"--headless", "--scene", "s.json", "--play", "12.5", "--play-from", "3", "--frames", "out"});
+  ASSERT_TRUE(o) << o.error();
+  EXPECT_EQ(o->scene, "s.json");
+  EXPECT_EQ(*o->play_seconds, 12.5);
+  EXPECT_EQ(o->play_from, 3.0);
+  for (auto args : std::vector<std::vector<std::string>>{{"--headless", "--play", "0"},
+                                                         {"--headless", "--play", "-2"},
+                                                         {"--headless", "--play", "nan"},
+                                                         {"--headless", "--play", "5s"},
+                                                         {"--headless", "--play-from", "-1"},
+                                                         {"--headless", "--scene"}}) {
+    auto bad = parse_cli(args);
+    ASSERT_FALSE(bad) << args[1];
+    EXPECT_NE(bad.error().find(args[1]), std::string::npos) << bad.error();
+  }
+  EXPECT_FALSE(parse_cli({"--play", "3"}));  // a window has no frames to write
+}
+
 TEST(Cli, ScreenshotNeedsSomethingToShow) {
   EXPECT_FALSE(parse_cli({"--screenshot", "x.png"}));
   EXPECT_TRUE(parse_cli({"--screenshot", "x.png", "--replay", "t.json"}));
