@@ -93,17 +93,32 @@ void Ui::relayout() {
   m_play.icon = "play";
   m_play.min = {m_bar_min.x + tl.padding_mm * k, m_bar_min.y + 0.5f * (bar_h - play)};
   m_play.max = m_play.min + glm::vec2(play);
-  m_track_min = {m_play.max.x + 2.0f * tl.padding_mm * k + 0.5f * tl.marker_mm * k, m_bar_min.y};
+  // The event button beside it, in creation mode (its action follows the playhead: see set_state).
+  m_event = {};
+  m_event.icon = "event_add";
+  m_event.action = "timeline.add_event";
+  float track_start = m_play.max.x;
+  if (!m_state.play_mode) {
+    m_event.min = {m_play.max.x + tl.padding_mm * k, m_play.min.y};
+    m_event.max = m_event.min + glm::vec2(play);
+    track_start = m_event.max.x;
+  }
+  m_laid_out_play_mode = m_state.play_mode;
+  m_track_min = {track_start + 2.0f * tl.padding_mm * k + 0.5f * tl.marker_mm * k, m_bar_min.y};
   m_track_max = {m_bar_max.x - 2.0f * tl.padding_mm * k - 0.5f * tl.marker_mm * k, m_bar_max.y};
 
-  // Toolbox: as many columns as it takes to fit above the timeline.
+  // Toolbox: the groups of the current mode, in as many columns as it takes to fit above
+  // the timeline.
+  std::vector<const GroupSpec*> groups;
+  for (const GroupSpec& g : tb.groups)
+    if (m_state.play_mode ? g.in_play : g.in_create) groups.push_back(&g);
   const float avail_h = m_bar_min.y - 2.0f * tb.margin_mm * k;
   auto height_for = [&](int columns) {
     float h = 2.0f * tb.padding_mm;
-    for (std::size_t g = 0; g < tb.groups.size(); ++g) {
-      const int rows = int((tb.groups[g].buttons.size() + std::size_t(columns) - 1) / std::size_t(columns));
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const int rows = int((groups[g]->buttons.size() + std::size_t(columns) - 1) / std::size_t(columns));
       h += float(rows) * tb.button_mm + float(std::max(rows - 1, 0)) * tb.gap_mm;
-      if (g + 1 < tb.groups.size()) h += tb.group_gap_mm;
+      if (g + 1 < groups.size()) h += tb.group_gap_mm;
     }
     return h * k;
   };
@@ -116,8 +131,8 @@ void Ui::relayout() {
   m_buttons.clear();
   float y = m_toolbox_min.y + tb.padding_mm * k;
   const float step = (tb.button_mm + tb.gap_mm) * k;
-  for (std::size_t g = 0; g < tb.groups.size(); ++g) {
-    const auto& buttons = tb.groups[g].buttons;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& buttons = groups[g]->buttons;
     for (std::size_t i = 0; i < buttons.size(); ++i) {
       ButtonView v;
       v.action = buttons[i].action;
@@ -142,6 +157,11 @@ void Ui::relayout() {
 void Ui::set_state(const UiState& state) {
   const bool same = state == m_state;
   if (!same) m_state = state;
+  if (m_state.play_mode != m_laid_out_play_mode && !m_buttons.empty()) {
+    m_captures.clear();  // the widgets under the fingers change
+    relayout();          // calls set_state again with the layout of this mode
+    return;
+  }
   for (ButtonView& b : m_buttons) {
     const bool is_tool = b.action.starts_with("tool.");
     b.enabled = !is_tool || m_state.implemented_tools.empty() ||
@@ -152,7 +172,36 @@ void Ui::set_state(const UiState& state) {
   }
   m_play.icon = m_state.playing ? "pause" : "play";
   m_play.active = m_state.playing;
+  if (const UiState::EventMarker* at = event_at_playhead()) {
+    m_event.icon = "event_remove";
+    m_event.action = "timeline.remove_event";
+    m_event.value = std::to_string(at->id);
+  } else {
+    m_event.icon = "event_add";
+    m_event.action = "timeline.add_event";
+    m_event.value.clear();
+  }
   if (!same) m_dirty = true;
+}
+
+const UiState::EventMarker* Ui::event_at_playhead() const {
+  // Times are on the simulation clock: within half a step is "here".
+  for (const UiState::EventMarker& e : m_state.events)
+    if (std::abs(e.time - m_state.time) < 0.5 / 60.0) return &e;
+  return nullptr;
+}
+
+int Ui::marker_at(glm::vec2 px) const {
+  if (!inside(px, m_bar_min, m_bar_max) || px.x < m_track_min.x - m_layout.min_touch_mm * m_px_per_mm) return -1;
+  // A touch target's half width around each marker (markers are small; fingers are not).
+  const float reach = 0.5f * std::max(m_layout.timeline.marker_mm, m_layout.min_touch_mm) * m_px_per_mm;
+  int best = -1;
+  float best_d = reach;
+  for (std::size_t i = 0; i < m_state.events.size(); ++i) {
+    const float d = std::abs(px.x - x_at(m_state.events[i].time));
+    if (d <= best_d) best = int(i), best_d = d;
+  }
+  return best;
 }
 
 double Ui::duration() const {
@@ -179,7 +228,13 @@ Ui::Target Ui::hit(glm::vec2 px, int& button) const {
       return Target::button;
     }
   if (inside(px, m_play.min, m_play.max)) return Target::play;
-  if (inside(px, m_bar_min, m_bar_max)) return px.x >= m_play.max.x ? Target::track : Target::panel;
+  if (!m_state.play_mode && inside(px, m_event.min, m_event.max)) return Target::event;
+  if (const int m = marker_at(px); m >= 0) {
+    button = m;
+    return Target::marker;
+  }
+  const float track_start = m_state.play_mode ? m_play.max.x : m_event.max.x;
+  if (inside(px, m_bar_min, m_bar_max)) return px.x >= track_start ? Target::track : Target::panel;
   if (inside(px, m_toolbox_min, m_toolbox_max)) return Target::panel;
   return Target::none;
 }
@@ -197,7 +252,7 @@ bool Ui::wants(const PointerEvent& e) {
     const Target t = hit(px, b);
     std::erase_if(m_captures, [&](const Capture& c) { return c.id == e.id; });
     if (t == Target::none) return false;
-    m_captures.push_back({e.id, t, b, true});
+    m_captures.push_back({e.id, t, b, true, px.x, px.x, false});
     m_dirty = true;
     return true;
   }
@@ -223,9 +278,28 @@ std::optional<ActionEvent> Ui::handle(const PointerEvent& e) {
     case Target::track:
       if (e.phase == PointerPhase::down || e.phase == PointerPhase::move) out = seek_event(px, e.time);
       break;
+    case Target::marker: {
+      if (c->button < 0 || std::size_t(c->button) >= m_state.events.size()) break;  // gone meanwhile
+      const UiState::EventMarker marker = m_state.events[std::size_t(c->button)];
+      if (std::isfinite(px.x)) c->x = px.x;
+      if (!m_state.play_mode && std::abs(c->x - c->start_x) > kMarkerDragMm * m_px_per_mm) c->dragging = true;
+      m_dirty = m_dirty || c->dragging;
+      if (e.phase == PointerPhase::up) {
+        if (c->dragging) {
+          const double t = std::round(time_at(c->x) * 1000.0) / 1000.0;
+          out = ActionEvent{"timeline.move_event", std::to_string(marker.id) + " " + format_double(t), e.time};
+        } else {
+          out = ActionEvent{"timeline.goto_event", std::to_string(marker.id), e.time};
+        }
+      }
+      break;
+    }
     case Target::button:
-    case Target::play: {
-      const ButtonView& b = c->target == Target::play ? m_play : m_buttons[std::size_t(c->button)];
+    case Target::play:
+    case Target::event: {
+      const ButtonView& b = c->target == Target::play    ? m_play
+                            : c->target == Target::event ? m_event
+                                                         : m_buttons[std::size_t(c->button)];
       const bool now_inside = std::isfinite(px.x) && std::isfinite(px.y) && inside(px, b.min, b.max);
       if (now_inside != c->inside) m_dirty = true;
       c->inside = now_inside;
@@ -296,6 +370,7 @@ void Ui::rebuild_draw_list() {
   };
   for (std::size_t i = 0; i < m_buttons.size(); ++i) draw_button(m_buttons[i], pressed(Target::button, int(i)));
   draw_button(m_play, pressed(Target::play, -1));
+  if (!m_state.play_mode) draw_button(m_event, pressed(Target::event, -1));
 
   // Track, ticks, events, current time.
   const TimelineSpec& tl = m_layout.timeline;
@@ -316,8 +391,12 @@ void Ui::rebuild_draw_list() {
     const float h = (i % 5 == 0) ? 2.0f * half_tick : half_tick;  // every fifth tick is longer
     m_draw.lines.push_back({{{x, cy - h}, {x, cy + h}}, th.line("tick") * k, th.color("tick"), false});
   }
-  for (double t : m_state.event_times)
-    if (std::isfinite(t)) m_draw.lines.push_back({{{x_at(t), cy}}, tl.marker_mm * k, th.color("event_marker"), false});
+  for (std::size_t i = 0; i < m_state.events.size(); ++i) {
+    float x = x_at(m_state.events[i].time);
+    for (const Capture& c : m_captures)
+      if (c.target == Target::marker && c.button == int(i) && c.dragging) x = std::clamp(c.x, x0, x1);  // follows the finger
+    if (std::isfinite(x)) m_draw.lines.push_back({{{x, cy}}, tl.marker_mm * k, th.color("event_marker"), false});
+  }
   const float pad = tl.padding_mm * k;
   const float xt = x_at(m_state.time);
   m_draw.lines.push_back({{{xt, m_bar_min.y + pad}, {xt, m_bar_max.y - pad}}, th.line("time_marker") * k,

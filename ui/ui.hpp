@@ -15,7 +15,17 @@
 // (wants() says so), so a finger that slides off a button never draws on the canvas.
 //   button:  the action fires on `up` inside the same button (slide off to abort);
 //            disabled (unimplemented) tools swallow the tap and fire nothing.
-//   track:   down and every move fire "timeline.seek" with the time under the finger.
+//   track:   down and every move fire "timeline.seek" with the time under the finger
+//            (scrubbing the playhead);
+//   marker:  an event marker (a down within a touch target's half width of it): released
+//            without moving fires "timeline.goto_event <id>"; dragged further than
+//            kMarkerDragMm, it follows the finger and fires "timeline.move_event "<id> <t>""
+//            when released (in creation mode only; in play mode it is a tap);
+//   event:   the timeline's event button adds an event at the playhead
+//            ("timeline.add_event"), or removes the one there ("timeline.remove_event <id>");
+//            creation mode only.
+// The toolbox shows the groups of the current mode (GroupSpec::modes): in play mode only
+// what play needs.
 // Several pointers may be captured at once (multi-touch).
 #include <cstdint>
 #include <expected>
@@ -39,7 +49,13 @@ struct UiState {
   bool playing = false;
   double time = 0.0;             // seconds
   double duration = 0.0;         // seconds; <= 0 uses the layout's default_duration_s
-  std::vector<double> event_times;
+  struct EventMarker {
+    std::uint32_t id = 0;
+    double time = 0.0;  // seconds
+    bool operator==(const EventMarker&) const = default;
+  };
+  std::vector<EventMarker> events;
+  bool play_mode = false;        // the story's play mode: editing widgets hidden
   // Tool actions that do something; other tool.* buttons are shown greyed. Empty means
   // every tool is available.
   std::vector<std::string> implemented_tools;
@@ -85,6 +101,9 @@ public:
   // Geometry, for tests and for tools that must avoid the widgets.
   const std::vector<ButtonView>& buttons() const { return m_buttons; }
   const ButtonView& play_button() const { return m_play; }
+  // The event button (hidden - zero size - in play mode).
+  const ButtonView& event_button() const { return m_event; }
+  static constexpr float kMarkerDragMm = 2.0f;
   glm::vec2 track_min() const { return m_track_min; }
   glm::vec2 track_max() const { return m_track_max; }
   double time_at(float x_px) const;  // seconds at a track x position
@@ -92,17 +111,24 @@ public:
   double duration() const;
 
 private:
-  enum class Target : std::uint8_t { none, button, play, track, panel };
+  enum class Target : std::uint8_t { none, button, play, event, track, marker, panel };
   struct Capture {
     std::int32_t id = 0;
     Target target = Target::none;
-    int button = -1;
+    int button = -1;        // button index; for a marker, its index in the state's events
     bool inside = false;
+    float start_x = 0.0f;   // marker drags: where the finger went down, px
+    float x = 0.0f;         // and where it is now
+    bool dragging = false;
   };
 
   void relayout();
   void rebuild_draw_list();
   Target hit(glm::vec2 px, int& button) const;
+  // The event marker under px on the track (index into the state's events), or -1.
+  int marker_at(glm::vec2 px) const;
+  // The state's event at the playhead, or null.
+  const UiState::EventMarker* event_at_playhead() const;
   Capture* find_capture(std::int32_t id);
   ActionEvent seek_event(glm::vec2 px, double time) const;
   void add_icon(const std::string& name, glm::vec2 min, glm::vec2 max, glm::vec4 color, float width);
@@ -120,6 +146,8 @@ private:
 
   std::vector<ButtonView> m_buttons;
   ButtonView m_play;
+  ButtonView m_event;
+  bool m_laid_out_play_mode = false;  // which mode's groups the toolbox holds
   glm::vec2 m_toolbox_min{0.0f}, m_toolbox_max{0.0f};
   glm::vec2 m_bar_min{0.0f}, m_bar_max{0.0f};
   glm::vec2 m_track_min{0.0f}, m_track_max{0.0f};

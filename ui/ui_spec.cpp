@@ -142,6 +142,20 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
       const std::string gp = tp + ".groups[" + std::to_string(g) + "]";
       GroupSpec group;
       group.name = read_string(groups[g], gp, "name", false);
+      if (groups[g].is_object() && groups[g].contains("modes")) {
+        const json& modes = groups[g]["modes"];
+        if (!modes.is_array() || modes.empty() || modes.size() > 2)
+          throw SpecError{gp + ".modes", "expected [\"create\"], [\"play\"] or both"};
+        group.in_create = group.in_play = false;
+        for (std::size_t m = 0; m < modes.size(); ++m) {
+          const std::string mp = gp + ".modes[" + std::to_string(m) + "]";
+          if (!modes[m].is_string()) throw SpecError{mp, "expected \"create\" or \"play\""};
+          const std::string v = modes[m].get<std::string>();
+          if (v == "create") group.in_create = true;
+          else if (v == "play") group.in_play = true;
+          else throw SpecError{mp, "\"" + v + "\" is not \"create\" or \"play\""};
+        }
+      }
       if (groups[g].is_object() && groups[g].contains("tools")) {
         if (!groups[g]["tools"].is_boolean() || !groups[g]["tools"].get<bool>())
           throw SpecError{gp + ".tools", "expected true"};

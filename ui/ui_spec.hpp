@@ -12,6 +12,8 @@
 //                  "groups": [ { "name": "...", "buttons": [
 //                      { "action": "edit.undo", "value": "", "icon": "undo" }, ... ] },
 //                              { "name": "tools", "tools": true }, ... ] },
+//                  a group may say which story modes it shows in: "modes": ["create"]
+//                  (the default), ["play"] or both - play mode shows only what play needs;
 //                  a group with "tools": true (and no "buttons") holds one button per row
 //                  of the tool table (edit/tool_table.hpp), in table order, with the row's
 //                  icon: the tools are listed there, not here;
@@ -55,6 +57,9 @@ struct ButtonSpec {
 struct GroupSpec {
   std::string name;
   std::vector<ButtonSpec> buttons;
+  // The story modes it shows in ("modes": ["create", "play"]; default creation only).
+  bool in_create = true;
+  bool in_play = false;
 };
 
 struct ToolboxSpec {

@@ -1,5 +1,7 @@
 #include "app/session.hpp"
 
+#include <cmath>
+
 #include "core/log.hpp"
 #include "core/paths.hpp"
 #include "derive/geometry_service.hpp"
@@ -116,8 +118,21 @@ void Session::sync_ui() {
   ui::UiState s = m_ui.state();
   s.active_tool = "tool." + std::string(m_editor.tool_name());
   s.category = category_info(m_editor.category()).name;
-  s.playing = m_editor.timeline().playing();
-  s.time = m_editor.timeline().time();
+  const Timeline& tl = m_editor.timeline();
+  s.playing = tl.playing();
+  s.time = tl.time();
+  s.play_mode = !tl.editing();
+  s.events.clear();
+  double last = tl.time();
+  for (const StoryEvent& e : m_editor.document().events) {
+    s.events.push_back({e.id, double(e.step) * kSimStep});
+    last = std::max(last, double(e.step) * kSimStep);
+  }
+  for (const anim::SimElement& e : m_editor.story_elements())
+    for (const auto& m : e.trajectories) last = std::max(last, double(m.start) * kSimStep + m.trajectory->duration());
+  // The bar spans the story with room to spare, in whole 10 s: markers and the playhead
+  // stay on it as the story grows.
+  s.duration = 10.0 * std::ceil((last + 2.0) / 10.0);
   s.implemented_tools.clear();
   for (const ToolInfo& t : m_editor.tools().rows())
     if (t.available()) s.implemented_tools.push_back("tool." + std::string(t.name));

@@ -197,7 +197,7 @@ TEST_F(RenderTest, UiButtonsAppear) {
   ui::UiState st;
   st.active_tool = "tool.ink";
   st.implemented_tools = {"tool.ink", "tool.brush"};
-  st.event_times = {2.0, 5.0};
+  st.events = {{1, 2.0}, {2, 5.0}};
   st.time = 3.0;
   ui.set_state(st);
   FrameInput in;

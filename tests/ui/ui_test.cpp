@@ -213,7 +213,7 @@ TEST(Ui, DrawListChangesOnlyWithTheState) {
   ui.set_state(s);
   EXPECT_EQ(ui.draw_list().revision, r0);
   s.playing = true;
-  s.event_times = {1.0, 2.0, 3.0};
+  s.events = {{1, 1.0}, {2, 2.0}, {3, 3.0}};
   ui.set_state(s);
   const DrawList& d = ui.draw_list();
   EXPECT_GT(d.revision, r0);
@@ -225,6 +225,80 @@ TEST(Ui, DrawListChangesOnlyWithTheState) {
     markers += l.points.size() == 1 && l.color == builtin_theme().color("event_marker");
   }
   EXPECT_EQ(markers, 3);
+}
+
+// Event markers: a tap goes to the event, a drag moves it; the event button adds an event
+// at the playhead or removes the one there.
+TEST(Ui, EventMarkersAreTappedAndDraggedAndTheEventButtonFollowsThePlayhead) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  UiState s;
+  s.duration = 10.0;
+  s.events = {{4, 2.0}, {9, 6.0}};
+  s.time = 1.0;
+  ui.set_state(s);
+  const float cy = 0.5f * (ui.track_min().y + ui.track_max().y);
+  // A tap on (near) the second marker.
+  auto a = tap(ui, {ui.x_at(6.0) + 3.0f, cy}, view);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->name, "timeline.goto_event");
+  EXPECT_EQ(a->value, "9");
+  // A drag of the first marker to 3.5 s.
+  const auto down = ev(2, PointerPhase::down, {ui.x_at(2.0), cy}, view);
+  ASSERT_TRUE(ui.wants(down));
+  EXPECT_FALSE(ui.handle(down));
+  EXPECT_FALSE(ui.handle(ev(2, PointerPhase::move, {ui.x_at(3.0), cy}, view)));
+  auto moved = ui.handle(ev(2, PointerPhase::up, {ui.x_at(3.5), cy}, view));
+  ASSERT_TRUE(moved);
+  EXPECT_EQ(moved->name, "timeline.move_event");
+  EXPECT_EQ(moved->value.substr(0, 2), "4 ");
+  EXPECT_NEAR(std::stod(moved->value.substr(2)), 3.5, 0.02);
+  // Elsewhere on the track the finger scrubs the playhead (from its down on).
+  const auto scrub = ev(5, PointerPhase::down, {ui.x_at(8.0), cy}, view);
+  ASSERT_TRUE(ui.wants(scrub));
+  auto seek = ui.handle(scrub);
+  ASSERT_TRUE(seek);
+  EXPECT_EQ(seek->name, "timeline.seek");
+  ui.handle(ev(5, PointerPhase::up, {ui.x_at(8.0), cy}, view));
+  // The event button: adds away from events, removes the one at the playhead.
+  auto add = tap(ui, centre(ui.event_button()), view);
+  ASSERT_TRUE(add);
+  EXPECT_EQ(add->name, "timeline.add_event");
+  s.time = 6.0;
+  ui.set_state(s);
+  auto remove = tap(ui, centre(ui.event_button()), view);
+  ASSERT_TRUE(remove);
+  EXPECT_EQ(remove->name, "timeline.remove_event");
+  EXPECT_EQ(remove->value, "9");
+  expect_sane_layout(ui, view);
+}
+
+TEST(Ui, PlayModeShowsOnlyWhatPlayNeeds) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  UiState s;
+  s.events = {{1, 2.0}};
+  s.play_mode = true;
+  ui.set_state(s);
+  std::set<std::string> shown;
+  for (const ButtonView& b : ui.buttons()) shown.insert(b.action);
+  EXPECT_EQ(shown, (std::set<std::string>{"mode.create", "camera.reset"}));
+  EXPECT_EQ(ui.event_button().max, ui.event_button().min);  // no event button
+  // A marker tap still goes to its event; a drag does not move it.
+  const float cy = 0.5f * (ui.track_min().y + ui.track_max().y);
+  const auto down = ev(3, PointerPhase::down, {ui.x_at(2.0), cy}, view);
+  ASSERT_TRUE(ui.wants(down));
+  ui.handle(down);
+  auto up = ui.handle(ev(3, PointerPhase::up, {ui.x_at(4.0), cy}, view));
+  ASSERT_TRUE(up);
+  EXPECT_EQ(up->name, "timeline.goto_event");
+  // Back to creation mode: the whole toolbox again.
+  s.play_mode = false;
+  ui.set_state(s);
+  EXPECT_GT(ui.buttons().size(), 20u);
+  expect_sane_layout(ui, view);
 }
 
 // The texture tool's colours: each swatch button shows its colour as a disc and taps its
