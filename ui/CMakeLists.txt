@@ -31,4 +31,4 @@ add_library(bs_ui
 )
 # Headers are included as "ui/ui.hpp": the include root is the repository root.
 target_include_directories(bs_ui PUBLIC ${BIOSKETCH_SOURCE_DIR})
-target_link_libraries(bs_ui PUBLIC bs_draw bs_input bs_sketch bs_core nlohmann_json::nlohmann_json)
+target_link_libraries(bs_ui PUBLIC bs_draw bs_input bs_sketch bs_core)

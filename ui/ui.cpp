@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "input/number_text.hpp"
+#include "core/json_error.hpp"
+#include "core/number_text.hpp"
+#include "core/read_file.hpp"
 
 namespace bs::ui {
 namespace {
@@ -15,13 +15,13 @@ bool inside(glm::vec2 p, glm::vec2 lo, glm::vec2 hi) {
   return p.x >= lo.x && p.x < hi.x && p.y >= lo.y && p.y < hi.y;
 }
 
+// Far above any hand-written layout or theme.
+constexpr std::uintmax_t kMaxUiFileBytes = 1u << 20;
+
 std::expected<std::string, std::string> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::unexpected(path + ": cannot open the file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return std::unexpected(path + ": read error");
-  return ss.str();
+  auto text = read_file_capped(path, kMaxUiFileBytes);
+  if (!text) return std::unexpected(JsonError{path, {}, std::move(text.error())}.message());
+  return text;
 }
 
 // Revisions are unique across every Ui, so a renderer that caches by (list address,
@@ -47,10 +47,15 @@ std::expected<void, std::string> Ui::load(const std::string& layout_path, const 
   if (!layout) return std::unexpected(layout.error());
   auto theme = parse_theme(*theme_text, theme_path);
   if (!theme) return std::unexpected(theme.error());
-  for (const GroupSpec& g : layout->toolbox.groups)
-    for (const ButtonSpec& b : g.buttons)
-      if (!m_icons.contains(b.icon))
-        return std::unexpected(layout_path + ": button " + b.action + ": unknown icon \"" + b.icon + "\"");
+  const auto& groups = layout->toolbox.groups;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t b = 0; b < groups[g].buttons.size(); ++b)
+      if (const ButtonSpec& button = groups[g].buttons[b]; !m_icons.contains(button.icon))
+        return std::unexpected(JsonError{layout_path,
+                                         "toolbox.groups[" + std::to_string(g) + "].buttons[" + std::to_string(b) +
+                                             "].icon",
+                                         quoted_excerpt(button.icon) + " is not a known icon (ui/icons.json)"}
+                                   .message());
   m_layout = std::move(*layout);
   m_theme = std::move(*theme);
   m_captures.clear();

@@ -5,74 +5,39 @@
 #include <cstdlib>
 #include <numbers>
 
-#include <nlohmann/json.hpp>
-
+#include "core/json_reader.hpp"
+#include "core/number_text.hpp"
 #include "input/actions.hpp"
 #include "ui/embedded_ui.hpp"
 
 namespace bs::ui {
 namespace {
 
-using nlohmann::json;
+// Hand-written files: caps far above any real layout, so a broken file is refused rather
+// than laid out.
+constexpr std::size_t kMaxGroups = 32;
+constexpr std::size_t kMaxButtonsPerGroup = 64;
+constexpr std::size_t kMaxIconItems = 64;
+constexpr std::size_t kMaxIconPoints = 1024;
 
-struct SpecError {
-  std::string path;
-  std::string reason;
-};
-
-// Reading helpers that carry the JSON path for messages.
-const json& member(const json& obj, const std::string& path, const char* key) {
-  if (!obj.is_object()) throw SpecError{path, "expected an object"};
-  auto it = obj.find(key);
-  if (it == obj.end()) throw SpecError{path, std::string("missing \"") + key + "\""};
-  return *it;
+// The header every UI file starts with.
+void check_header(const JsonCursor& root, std::string_view format) {
+  const JsonCursor fmt = root.at("format");
+  if (fmt.string() != format) fmt.fail("expected \"" + std::string(format) + "\", got " + describe_json(fmt.value()));
+  const JsonCursor version = root.at("version");
+  if (const std::int64_t v = version.integer(INT64_MIN, INT64_MAX); v != 1)
+    version.fail("version " + std::to_string(v) + " is not supported (this build reads version 1)");
 }
 
-float read_mm(const json& obj, const std::string& path, const char* key, float fallback, float lo, float hi) {
-  if (!obj.contains(key)) return fallback;
-  const json& v = obj[key];
-  const std::string p = path + "." + key;
-  if (!v.is_number()) throw SpecError{p, "expected a number"};
-  const double d = v.get<double>();
-  if (!std::isfinite(d) || d < lo || d > hi)
-    throw SpecError{p, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
-  return float(d);
+// An optional length in millimetres.
+float mm(const JsonCursor& obj, std::string_view key, float fallback, float lo, float hi) {
+  const auto v = obj.find(key);
+  return v ? v->float_in(lo, hi) : fallback;
 }
 
-std::string read_string(const json& obj, const std::string& path, const char* key, bool required) {
-  if (!obj.contains(key)) {
-    if (required) throw SpecError{path, std::string("missing \"") + key + "\""};
-    return {};
-  }
-  if (!obj[key].is_string()) throw SpecError{path + "." + key, "expected a string"};
-  return obj[key].get<std::string>();
-}
-
-void check_header(const json& doc, const char* format) {
-  if (!doc.is_object()) throw SpecError{"$", "expected an object"};
-  if (read_string(doc, "$", "format", true) != format)
-    throw SpecError{"$.format", std::string("expected \"") + format + "\""};
-  const json& v = member(doc, "$", "version");
-  if (!v.is_number_integer() || v.get<int>() != 1) throw SpecError{"$.version", "unsupported version (expected 1)"};
-}
-
-json parse_json(std::string_view text) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    throw SpecError{"$", std::string("not valid JSON: ") + e.what()};
-  }
-}
-
-template <class T, class F>
-std::expected<T, std::string> guarded(std::string_view origin, F&& f) {
-  try {
-    return f();
-  } catch (const SpecError& e) {
-    return std::unexpected(std::string(origin) + ": " + e.path + ": " + e.reason);
-  } catch (const json::exception& e) {
-    return std::unexpected(std::string(origin) + ": " + e.what());
-  }
+void check_at_least(const JsonCursor& obj, std::string_view key, float value, float min, std::string_view min_name) {
+  if (value < min)
+    obj.fail_at(key, format_float(value) + " is smaller than " + std::string(min_name) + " (" + format_float(min) + ")");
 }
 
 std::optional<glm::vec4> parse_color(std::string_view s) {
@@ -93,13 +58,124 @@ std::optional<glm::vec4> parse_color(std::string_view s) {
   return c;
 }
 
-glm::vec2 read_point(const json& v, const std::string& path) {
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-    throw SpecError{path, "expected [x, y]"};
-  const glm::vec2 p{v[0].get<float>(), v[1].get<float>()};
-  if (!(p.x >= -0.5f && p.x <= 1.5f && p.y >= -0.5f && p.y <= 1.5f))
-    throw SpecError{path, "icon coordinates are in the unit box"};
-  return p;
+glm::vec4 color_at(const JsonCursor& v) {
+  if (v.value().is_string())
+    if (auto c = parse_color(v.string())) return *c;
+  v.fail("expected a colour \"#rrggbb\" or \"#rrggbbaa\", got " + describe_json(v.value()));
+}
+
+// Icon coordinates: the unit box, with room for strokes that reach a little past it.
+float icon_coordinate(const JsonCursor& v) { return v.float_in(-0.5f, 1.5f); }
+
+glm::vec2 icon_point(const JsonCursor& v) {
+  v.array(2, 2, "[x, y]");
+  return {icon_coordinate(v.at(std::size_t(0))), icon_coordinate(v.at(std::size_t(1)))};
+}
+
+ButtonSpec read_button(const JsonCursor& b) {
+  b.allow_only({"action", "value", "icon", "swatch"}, "unknown field for a button");
+  ButtonSpec btn;
+  const JsonCursor action = b.at("action");
+  btn.action = action.string();
+  if (auto value = b.find("value")) btn.value = value->string();
+  btn.icon = b.at("icon").string();
+  if (auto swatch = b.find("swatch")) btn.swatch = color_at(*swatch);
+  const ActionInfo* info = find_action(btn.action);
+  if (!info) action.fail(quoted_excerpt(btn.action) + " is not a known action (docs/actions.md)");
+  if (auto ok = validate_action_value(*info, btn.value); !ok) b.fail_at("value", btn.action + ": " + ok.error());
+  return btn;
+}
+
+ToolboxSpec read_toolbox(const JsonCursor& tb, float min_touch_mm) {
+  tb.allow_only({"margin_mm", "padding_mm", "button_mm", "gap_mm", "group_gap_mm", "corner_mm", "columns", "groups"},
+                "unknown field for the toolbox");
+  ToolboxSpec t;
+  t.margin_mm = mm(tb, "margin_mm", t.margin_mm, 0.0f, 100.0f);
+  t.padding_mm = mm(tb, "padding_mm", t.padding_mm, 0.0f, 50.0f);
+  t.button_mm = mm(tb, "button_mm", t.button_mm, 1.0f, 100.0f);
+  t.gap_mm = mm(tb, "gap_mm", t.gap_mm, 0.0f, 50.0f);
+  t.group_gap_mm = mm(tb, "group_gap_mm", t.group_gap_mm, 0.0f, 100.0f);
+  t.corner_mm = mm(tb, "corner_mm", t.corner_mm, 0.0f, 50.0f);
+  if (auto columns = tb.find("columns")) t.columns = int(columns->integer(1, 8));
+  check_at_least(tb, "button_mm", t.button_mm, min_touch_mm, "min_touch_mm");
+  const JsonCursor groups = tb.at("groups");
+  const std::size_t n = groups.array(1, kMaxGroups);
+  for (std::size_t g = 0; g < n; ++g) {
+    const JsonCursor group = groups.at(g);
+    group.allow_only({"name", "buttons"}, "unknown field for a button group");
+    GroupSpec spec;
+    if (auto name = group.find("name")) spec.name = name->string();
+    const JsonCursor buttons = group.at("buttons");
+    const std::size_t m = buttons.array(1, kMaxButtonsPerGroup);
+    for (std::size_t b = 0; b < m; ++b) spec.buttons.push_back(read_button(buttons.at(b)));
+    t.groups.push_back(std::move(spec));
+  }
+  return t;
+}
+
+TimelineSpec read_timeline(const JsonCursor& tl, float min_touch_mm) {
+  tl.allow_only({"height_mm", "margin_mm", "padding_mm", "button_mm", "corner_mm", "tick_min_spacing_mm", "tick_mm",
+                 "marker_mm", "default_duration_s"},
+                "unknown field for the timeline");
+  TimelineSpec l;
+  l.height_mm = mm(tl, "height_mm", l.height_mm, 5.0f, 100.0f);
+  l.margin_mm = mm(tl, "margin_mm", l.margin_mm, 0.0f, 100.0f);
+  l.padding_mm = mm(tl, "padding_mm", l.padding_mm, 0.0f, 50.0f);
+  l.button_mm = mm(tl, "button_mm", l.button_mm, 1.0f, 100.0f);
+  l.corner_mm = mm(tl, "corner_mm", l.corner_mm, 0.0f, 50.0f);
+  l.tick_min_spacing_mm = mm(tl, "tick_min_spacing_mm", l.tick_min_spacing_mm, 1.0f, 200.0f);
+  l.tick_mm = mm(tl, "tick_mm", l.tick_mm, 0.0f, 50.0f);
+  l.marker_mm = mm(tl, "marker_mm", l.marker_mm, 0.0f, 50.0f);
+  if (auto d = tl.find("default_duration_s")) l.default_duration_s = d->number_in(0.1, 86400.0);
+  check_at_least(tl, "button_mm", l.button_mm, min_touch_mm, "min_touch_mm");
+  check_at_least(tl, "height_mm", l.height_mm, min_touch_mm, "min_touch_mm");
+  if (l.button_mm > l.height_mm)
+    tl.fail_at("button_mm", format_float(l.button_mm) + " is larger than height_mm (" + format_float(l.height_mm) + ")");
+  return l;
+}
+
+std::vector<IconPolyline> read_icon(const JsonCursor& icon) {
+  std::vector<IconPolyline> lines;
+  const std::size_t n = icon.array(0, kMaxIconItems);
+  for (std::size_t k = 0; k < n; ++k) {
+    const JsonCursor item = icon.at(k);
+    IconPolyline line;
+    if (item.value().is_object() && item.has("line")) {
+      item.allow_only({"line", "closed"}, "unknown field for a line (it has line, closed)");
+      const JsonCursor points = item.at("line");
+      const std::size_t m = points.array(1, kMaxIconPoints);
+      for (std::size_t q = 0; q < m; ++q) line.points.push_back(icon_point(points.at(q)));
+      if (auto closed = item.find("closed")) line.closed = closed->boolean();
+    } else if (item.value().is_object() && item.has("circle")) {
+      item.allow_only({"circle"}, "unknown field for a circle (it has circle)");
+      const JsonCursor c = item.at("circle");
+      c.array(3, 3, "[cx, cy, r]");
+      const glm::vec2 centre{icon_coordinate(c.at(std::size_t(0))), icon_coordinate(c.at(std::size_t(1)))};
+      const JsonCursor radius = c.at(std::size_t(2));
+      const float r = radius.to_float();
+      if (!(r > 0.0f && r <= 1.0f)) radius.fail(format_float(r) + " is outside (0,1]");
+      constexpr int kSegments = 32;
+      for (int s = 0; s < kSegments; ++s) {
+        const float a = 2.0f * std::numbers::pi_v<float> * float(s) / kSegments;
+        line.points.push_back(centre + r * glm::vec2(std::cos(a), std::sin(a)));
+      }
+      line.closed = true;
+    } else {
+      item.fail("expected {\"line\": [...]} or {\"circle\": [cx, cy, r]}, got " + describe_json(item.value()));
+    }
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+// Parses `text` and reads it with `read`; the first problem as "origin: place: reason".
+template <class T, class F>
+std::expected<T, std::string> read_spec(std::string_view text, std::string_view origin, F&& read) {
+  auto parsed = parse_json_object(text, origin);
+  if (!parsed) return std::unexpected(parsed.error().message());
+  auto spec = read_json_guarded<T>(origin, [&] { return read(JsonCursor(parsed->root)); });
+  if (!spec) return std::unexpected(spec.error().message());
+  return std::move(*spec);
 }
 
 }  // namespace
@@ -115,138 +191,41 @@ float ThemeSpec::line(std::string_view name) const {
 }
 
 std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::string_view origin) {
-  return guarded<LayoutSpec>(origin, [&] {
-    const json doc = parse_json(text);
-    check_header(doc, "bio-sketch-layout");
+  return read_spec<LayoutSpec>(text, origin, [](const JsonCursor& root) {
+    check_header(root, "bio-sketch-layout");
+    root.allow_only({"format", "version", "table_width_mm", "min_touch_mm", "toolbox", "timeline"},
+                    "unknown field for a layout");
     LayoutSpec spec;
-    spec.table_width_mm = read_mm(doc, "$", "table_width_mm", spec.table_width_mm, 50.0f, 5000.0f);
-    spec.min_touch_mm = read_mm(doc, "$", "min_touch_mm", spec.min_touch_mm, 1.0f, 50.0f);
-
-    const json& tb = member(doc, "$", "toolbox");
-    ToolboxSpec& t = spec.toolbox;
-    const std::string tp = "$.toolbox";
-    t.margin_mm = read_mm(tb, tp, "margin_mm", t.margin_mm, 0.0f, 100.0f);
-    t.padding_mm = read_mm(tb, tp, "padding_mm", t.padding_mm, 0.0f, 50.0f);
-    t.button_mm = read_mm(tb, tp, "button_mm", t.button_mm, 1.0f, 100.0f);
-    t.gap_mm = read_mm(tb, tp, "gap_mm", t.gap_mm, 0.0f, 50.0f);
-    t.group_gap_mm = read_mm(tb, tp, "group_gap_mm", t.group_gap_mm, 0.0f, 100.0f);
-    t.corner_mm = read_mm(tb, tp, "corner_mm", t.corner_mm, 0.0f, 50.0f);
-    t.columns = int(read_mm(tb, tp, "columns", float(t.columns), 1.0f, 8.0f));
-    if (t.button_mm < spec.min_touch_mm)
-      throw SpecError{tp + ".button_mm", "smaller than min_touch_mm (" + std::to_string(spec.min_touch_mm) + ")"};
-    const json& groups = member(tb, tp, "groups");
-    if (!groups.is_array() || groups.empty()) throw SpecError{tp + ".groups", "expected a non-empty array"};
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      const std::string gp = tp + ".groups[" + std::to_string(g) + "]";
-      GroupSpec group;
-      group.name = read_string(groups[g], gp, "name", false);
-      const json& buttons = member(groups[g], gp, "buttons");
-      if (!buttons.is_array() || buttons.empty()) throw SpecError{gp + ".buttons", "expected a non-empty array"};
-      for (std::size_t b = 0; b < buttons.size(); ++b) {
-        const std::string bp = gp + ".buttons[" + std::to_string(b) + "]";
-        ButtonSpec btn;
-        btn.action = read_string(buttons[b], bp, "action", true);
-        btn.value = read_string(buttons[b], bp, "value", false);
-        btn.icon = read_string(buttons[b], bp, "icon", true);
-        if (const std::string sw = read_string(buttons[b], bp, "swatch", false); !sw.empty()) {
-          btn.swatch = parse_color(sw);
-          if (!btn.swatch) throw SpecError{bp + ".swatch", "expected a colour \"#rrggbb[aa]\", got \"" + sw + "\""};
-        }
-        const ActionInfo* info = find_action(btn.action);
-        if (!info) throw SpecError{bp + ".action", "unknown action \"" + btn.action + "\""};
-        if (auto ok = validate_action_value(*info, btn.value); !ok)
-          throw SpecError{bp + ".value", ok.error()};
-        group.buttons.push_back(std::move(btn));
-      }
-      t.groups.push_back(std::move(group));
-    }
-
-    const json& tl = member(doc, "$", "timeline");
-    TimelineSpec& l = spec.timeline;
-    const std::string lp = "$.timeline";
-    l.height_mm = read_mm(tl, lp, "height_mm", l.height_mm, 5.0f, 100.0f);
-    l.margin_mm = read_mm(tl, lp, "margin_mm", l.margin_mm, 0.0f, 100.0f);
-    l.padding_mm = read_mm(tl, lp, "padding_mm", l.padding_mm, 0.0f, 50.0f);
-    l.button_mm = read_mm(tl, lp, "button_mm", l.button_mm, 1.0f, 100.0f);
-    l.corner_mm = read_mm(tl, lp, "corner_mm", l.corner_mm, 0.0f, 50.0f);
-    l.tick_min_spacing_mm = read_mm(tl, lp, "tick_min_spacing_mm", l.tick_min_spacing_mm, 1.0f, 200.0f);
-    l.tick_mm = read_mm(tl, lp, "tick_mm", l.tick_mm, 0.0f, 50.0f);
-    l.marker_mm = read_mm(tl, lp, "marker_mm", l.marker_mm, 0.0f, 50.0f);
-    l.default_duration_s = read_mm(tl, lp, "default_duration_s", float(l.default_duration_s), 0.1f, 86400.0f);
-    if (l.button_mm < spec.min_touch_mm)
-      throw SpecError{lp + ".button_mm", "smaller than min_touch_mm (" + std::to_string(spec.min_touch_mm) + ")"};
-    if (l.height_mm < spec.min_touch_mm)
-      throw SpecError{lp + ".height_mm", "smaller than min_touch_mm (" + std::to_string(spec.min_touch_mm) + ")"};
-    if (l.button_mm > l.height_mm) throw SpecError{lp + ".button_mm", "larger than height_mm"};
+    spec.table_width_mm = mm(root, "table_width_mm", spec.table_width_mm, 50.0f, 5000.0f);
+    spec.min_touch_mm = mm(root, "min_touch_mm", spec.min_touch_mm, 1.0f, 50.0f);
+    spec.toolbox = read_toolbox(root.at("toolbox"), spec.min_touch_mm);
+    spec.timeline = read_timeline(root.at("timeline"), spec.min_touch_mm);
     return spec;
   });
 }
 
 std::expected<ThemeSpec, std::string> parse_theme(std::string_view text, std::string_view origin) {
-  return guarded<ThemeSpec>(origin, [&] {
-    const json doc = parse_json(text);
-    check_header(doc, "bio-sketch-theme");
+  return read_spec<ThemeSpec>(text, origin, [](const JsonCursor& root) {
+    check_header(root, "bio-sketch-theme");
+    root.allow_only({"format", "version", "colors", "line_mm"}, "unknown field for a theme");
     ThemeSpec spec;
-    const json& colors = member(doc, "$", "colors");
-    if (!colors.is_object()) throw SpecError{"$.colors", "expected an object"};
-    for (auto it = colors.begin(); it != colors.end(); ++it) {
-      const std::string p = "$.colors." + it.key();
-      if (!it->is_string()) throw SpecError{p, "expected \"#rrggbb\" or \"#rrggbbaa\""};
-      auto c = parse_color(it->get<std::string>());
-      if (!c) throw SpecError{p, "expected \"#rrggbb\" or \"#rrggbbaa\""};
-      spec.colors[it.key()] = *c;
-    }
-    if (doc.contains("line_mm")) {
-      const json& lines = doc["line_mm"];
-      if (!lines.is_object()) throw SpecError{"$.line_mm", "expected an object"};
-      for (auto it = lines.begin(); it != lines.end(); ++it)
-        spec.line_mm[it.key()] = read_mm(lines, "$.line_mm", it.key().c_str(), 0.5f, 0.01f, 20.0f);
-    }
+    // Names are open: a theme may carry colours a newer build draws with.
+    root.at("colors").for_each_member(
+        [&](const std::string& name, const JsonCursor& c) { spec.colors[name] = color_at(c); });
+    if (auto lines = root.find("line_mm"))
+      lines->for_each_member(
+          [&](const std::string& name, const JsonCursor& v) { spec.line_mm[name] = v.float_in(0.01f, 20.0f); });
     return spec;
   });
 }
 
 std::expected<IconSet, std::string> parse_icons(std::string_view text, std::string_view origin) {
-  return guarded<IconSet>(origin, [&] {
-    const json doc = parse_json(text);
-    check_header(doc, "bio-sketch-icons");
+  return read_spec<IconSet>(text, origin, [](const JsonCursor& root) {
+    check_header(root, "bio-sketch-icons");
+    root.allow_only({"format", "version", "icons"}, "unknown field for an icon set");
     IconSet set;
-    const json& icons = member(doc, "$", "icons");
-    if (!icons.is_object()) throw SpecError{"$.icons", "expected an object"};
-    for (auto it = icons.begin(); it != icons.end(); ++it) {
-      const std::string ip = "$.icons." + it.key();
-      if (!it->is_array()) throw SpecError{ip, "expected an array of items"};
-      std::vector<IconPolyline> lines;
-      for (std::size_t k = 0; k < it->size(); ++k) {
-        const json& item = (*it)[k];
-        const std::string p = ip + "[" + std::to_string(k) + "]";
-        IconPolyline line;
-        if (item.is_object() && item.contains("line")) {
-          const json& pts = item["line"];
-          if (!pts.is_array() || pts.empty()) throw SpecError{p + ".line", "expected a non-empty array of points"};
-          for (std::size_t q = 0; q < pts.size(); ++q)
-            line.points.push_back(read_point(pts[q], p + ".line[" + std::to_string(q) + "]"));
-          line.closed = item.value("closed", false);
-        } else if (item.is_object() && item.contains("circle")) {
-          const json& c = item["circle"];
-          if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number())
-            throw SpecError{p + ".circle", "expected [cx, cy, r]"};
-          const glm::vec2 centre = read_point(json::array({c[0], c[1]}), p + ".circle");
-          const float r = c[2].get<float>();
-          if (!(r > 0.0f && r <= 1.0f)) throw SpecError{p + ".circle", "radius must be in (0, 1]"};
-          constexpr int kSegments = 32;
-          for (int s = 0; s < kSegments; ++s) {
-            const float a = 2.0f * std::numbers::pi_v<float> * float(s) / kSegments;
-            line.points.push_back(centre + r * glm::vec2(std::cos(a), std::sin(a)));
-          }
-          line.closed = true;
-        } else {
-          throw SpecError{p, "expected {\"line\": [...]} or {\"circle\": [cx, cy, r]}"};
-        }
-        lines.push_back(std::move(line));
-      }
-      set[it.key()] = std::move(lines);
-    }
+    root.at("icons").for_each_member(
+        [&](const std::string& name, const JsonCursor& icon) { set[name] = read_icon(icon); });
     return set;
   });
 }

@@ -83,8 +83,11 @@ struct IconPolyline {
 };
 using IconSet = std::map<std::string, std::vector<IconPolyline>, std::less<>>;
 
-// `origin` names the file in messages ("ui/layout.json"). Errors read
-// "<origin>: <json path>: <reason>".
+// `origin` names the file in messages ("ui/layout.json"). Reading is strict (unknown
+// fields, wrong types and values out of range are refused; theme colour and line names
+// and icon names are open) and goes through core/json_reader.hpp, so errors read
+// "<origin>: <place>: <reason>", e.g.
+// "ui/layout.json: toolbox.groups[1].buttons[2].action: "tool.x" is not a known action".
 std::expected<LayoutSpec, std::string> parse_layout(std::string_view json_text, std::string_view origin);
 std::expected<ThemeSpec, std::string> parse_theme(std::string_view json_text, std::string_view origin);
 std::expected<IconSet, std::string> parse_icons(std::string_view json_text, std::string_view origin);

@@ -7,6 +7,7 @@
 
 #include "app/frame.hpp"
 #include "core/paths.hpp"
+#include "io/trace_file.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
 

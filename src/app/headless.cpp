@@ -17,7 +17,7 @@ namespace {
 bool save_frame(OffscreenTarget& target, glm::ivec2 size, const std::filesystem::path& path) {
   const auto rgba = target.read_rgba();
   if (auto r = write_png(path, size.x, size.y, rgba); !r) {
-    log::error("cannot write " + path.string() + ": " + r.error());
+    log::error(r.error());  // names the file
     return false;
   }
   return true;

@@ -130,7 +130,7 @@ int run_live(const Options& o) {
       target.bind();
       draw_session(renderer, session, dsize);
       if (auto r = write_png(o.screenshot, dsize.x, dsize.y, target.read_rgba()); !r) {
-        log::error("cannot write " + o.screenshot + ": " + r.error());
+        log::error(r.error());  // names the file
         return 1;
       }
       quit = true;

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "input/trace.hpp"
+#include "io/trace_file.hpp"
 
 namespace bs::app {
 

@@ -46,7 +46,7 @@ std::optional<std::string> Session::finish_recording() {
   if (!m_recorder) return std::nullopt;
   auto r = m_recorder->flush();
   m_recorder.reset();
-  if (!r) return "cannot save the recording " + m_record_path + ": " + r.error();
+  if (!r) return "cannot save the recording: " + r.error();  // the error names the file
   log::info("recording written to " + m_record_path);
   return std::nullopt;
 }

@@ -14,8 +14,8 @@
 #include "input/pointer_event.hpp"
 #include "input/trace.hpp"
 #include "input/trace_player.hpp"
-#include "input/trace_recorder.hpp"
 #include "edit/editor.hpp"
+#include "io/trace_file.hpp"
 #include "ui/ui.hpp"
 
 namespace bs::app {
@@ -81,7 +81,7 @@ private:
   PalmFilter m_palm;
   GestureRecognizer m_gestures;
   std::optional<TracePlayer> m_player;
-  std::optional<TraceRecorder> m_recorder;
+  std::optional<TraceFileRecorder> m_recorder;
   std::string m_record_path;
 };
 

@@ -1,9 +1,8 @@
-# Device-neutral input: events, the action registry, trace files (record/replay), palm
-# rejection, gestures and the pure half of the libinput adapter. No SDL, GL or libinput.
+# Device-neutral input: events, the action registry, traces in memory (parse, serialize,
+# validate, record, replay), palm rejection, gestures and the pure half of the libinput
+# adapter. No SDL, GL or libinput, and no files: trace files are io/trace_file.hpp.
 add_library(bs_input
   pointer_event.cpp
-  number_text.cpp
-  json_describe.cpp
   actions.cpp
   trace_validator.cpp
   trace.cpp
@@ -13,4 +12,4 @@ add_library(bs_input
   gestures.cpp
   libinput_translate.cpp
 )
-target_link_libraries(bs_input PUBLIC bs_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(bs_input PUBLIC bs_core)

@@ -4,7 +4,7 @@
 #include <array>
 #include <cctype>
 
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 
 namespace bs {
 

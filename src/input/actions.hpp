@@ -12,7 +12,7 @@
 //          choice       one of `choices`
 //          number       one finite decimal number >= number_min (> when min_exclusive)
 //          number_pair  two finite decimal numbers separated by a space: "dx dy"
-// Canonical spelling of numbers is the shortest round-trip form (input/number_text.hpp),
+// Canonical spelling of numbers is the shortest round-trip form (core/number_text.hpp),
 // which is what validate_action_value returns, so a value survives a trace round trip.
 #include <cstddef>
 #include <expected>

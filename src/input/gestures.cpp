@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 #include "input/view_units.hpp"
 
 namespace bs {

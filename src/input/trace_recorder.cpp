@@ -13,22 +13,15 @@ namespace {
 
 float clamp_unit(float v) { return std::clamp(v, 0.0f, 1.0f); }
 
-// Header and footer never exceed this; the cap check keeps the whole file under
-// kMaxTraceBytes so that load_trace accepts what was saved.
+// Header and footer never exceed this; the cap check keeps the whole text under
+// kMaxTraceBytes so that parse_trace accepts what was recorded.
 constexpr std::size_t kFrameBytes = 256;
 
 }  // namespace
 
-TraceRecorder::TraceRecorder(std::filesystem::path path, glm::ivec2 view, std::uint64_t seed,
-                             TraceRecorderSettings settings)
-    : m_path(std::move(path)), m_settings(settings) {
+TraceRecorder::TraceRecorder(glm::ivec2 view, std::uint64_t seed) {
   m_trace.view = view;
   m_trace.seed = seed;
-}
-
-TraceRecorder::~TraceRecorder() {
-  if (!m_dirty) return;
-  if (auto r = flush(); !r) log::error("trace recorder: final save failed: " + r.error());
 }
 
 void TraceRecorder::drop(const std::string& why) {
@@ -73,7 +66,7 @@ bool TraceRecorder::record(InputEvent event) {
     a.time = std::max(a.time, m_validator.last_time());
   }
   if (auto issue = m_validator.accept(event)) {
-    drop("field \"" + issue->field + "\": " + issue->reason);
+    drop(issue->field + ": " + issue->reason);
     return false;
   }
   std::string line = serialize_event(event, hover);
@@ -81,32 +74,23 @@ bool TraceRecorder::record(InputEvent event) {
   if (m_trace.events.size() >= kMaxTraceEvents || bytes > kMaxTraceBytes) {
     m_full = true;
     ++m_dropped;
-    log::warn("trace recorder: " + m_path.string() + " is full; recording stopped");
+    log::warn("trace recorder: the trace is full (" + std::to_string(kMaxTraceEvents) + " events or " +
+              std::to_string(kMaxTraceBytes >> 20) + " MiB); recording stopped");
     return false;
   }
   if (!m_body.empty()) m_body += ",\n";
   m_body += line;
   m_trace.events.push_back(std::move(event));
-  m_dirty = true;
   return true;
 }
 
-std::expected<void, std::string> TraceRecorder::flush() {
+std::string TraceRecorder::text() const {
   const bool has_events = !m_trace.events.empty();
   std::string text = serialize_trace_header(m_trace);
   if (has_events) text += "\n";
   text += m_body;
   text += serialize_trace_footer(has_events);
-  auto r = save_text_atomic(m_path, text);
-  if (r) m_dirty = false;
-  return r;
-}
-
-std::expected<void, std::string> TraceRecorder::maybe_flush(double sim_time) {
-  if (!m_dirty || m_settings.flush_interval <= 0.0) return {};
-  if (!(sim_time - m_last_flush >= m_settings.flush_interval)) return {};
-  m_last_flush = sim_time;
-  return flush();
+  return text;
 }
 
 }  // namespace bs

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "input/actions.hpp"
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 
 namespace bs {
 
@@ -11,25 +11,25 @@ namespace {
 
 std::string id_text(std::int32_t id) { return std::to_string(id); }
 
-}  // namespace
-
-std::optional<std::string> TraceValidator::check_unit(double v) {
+std::optional<std::string> check_unit(double v) {
   if (!std::isfinite(v)) return format_double(v) + " is not a finite number";
   if (v < 0.0 || v > 1.0) return format_double(v) + " is outside [0,1]";
   return std::nullopt;
 }
 
-std::optional<std::string> TraceValidator::check_time(double t) {
+std::optional<std::string> check_time(double t) {
   if (!std::isfinite(t)) return format_double(t) + " is not a finite number";
   if (t < 0.0) return format_double(t) + " is negative";
   return std::nullopt;
 }
 
-std::optional<std::string> TraceValidator::check_tilt(double degrees) {
+std::optional<std::string> check_tilt(double degrees) {
   if (!std::isfinite(degrees)) return format_double(degrees) + " is not a finite number";
   if (degrees < -90.0 || degrees > 90.0) return format_double(degrees) + " is outside [-90,90]";
   return std::nullopt;
 }
+
+}  // namespace
 
 std::optional<TraceIssue> TraceValidator::check_pointer(const PointerEvent& e) const {
   if (auto r = check_unit(e.pos.x)) return TraceIssue{"x", *r};
@@ -40,8 +40,8 @@ std::optional<TraceIssue> TraceValidator::check_pointer(const PointerEvent& e) c
     if (e.eraser) return TraceIssue{"eraser", "only a pen has an eraser"};
     if (e.tilt != glm::vec2(0.0f)) return TraceIssue{"tilt", "only a pen has a tilt"};
   } else {
-    if (auto r = check_tilt(e.tilt.x)) return TraceIssue{"tilt", *r};
-    if (auto r = check_tilt(e.tilt.y)) return TraceIssue{"tilt", *r};
+    if (auto r = check_tilt(e.tilt.x)) return TraceIssue{"tilt[0]", *r};
+    if (auto r = check_tilt(e.tilt.y)) return TraceIssue{"tilt[1]", *r};
   }
 
   const auto it = m_down.find(e.id);

@@ -6,7 +6,7 @@
 // (whatever its source, so consumers may key contacts by id alone); action names
 // registered and their values valid (actions.hpp).
 //
-// load_trace checks each parsed event with it; TraceRecorder checks each live event so
+// parse_trace checks each parsed event with it; TraceRecorder checks each live event so
 // that what it saves always loads again.
 #include <cstdint>
 #include <map>
@@ -18,7 +18,7 @@
 namespace bs {
 
 struct TraceIssue {
-  std::string field;   // the trace-file field at fault ("x", "phase", "value", ...)
+  std::string field;   // the place in the event at fault ("x", "phase", "tilt[1]", "value", ...)
   std::string reason;  // e.g. "1.7 is outside [0,1]"
 };
 
@@ -32,11 +32,6 @@ public:
   std::optional<PointerSource> down_source(std::int32_t id) const;
   double last_time() const { return m_last_time; }
   std::size_t contacts_down() const { return m_down.size(); }
-
-  // Shared by the parser, which checks the JSON doubles before they are narrowed.
-  static std::optional<std::string> check_unit(double v);       // [0,1]
-  static std::optional<std::string> check_time(double t);       // finite, >= 0
-  static std::optional<std::string> check_tilt(double degrees);  // [-90,90]
 
 private:
   std::optional<TraceIssue> check_pointer(const PointerEvent& e) const;

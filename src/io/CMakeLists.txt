@@ -1,7 +1,10 @@
-# The only code that reads or writes files: the scene file, glTF export and import, the
-# asset library. tinygltf and nlohmann_json stay private (no header of ours exposes them).
+# The only code that reads or writes files: the scene file, trace files (the format's text
+# is input's), glTF export and import, the asset library. Every write goes through
+# core/atomic_file.hpp, every JSON format through core/json_reader.hpp. tinygltf stays
+# private (no header of ours exposes it).
 add_library(bs_io
   scene_file.cpp
+  trace_file.cpp
   gltf_export.cpp
   gltf_import.cpp
   scene_export.cpp
@@ -9,4 +12,4 @@ add_library(bs_io
 )
 # derive: the export writes derived geometry (meshes, fibres, clones).
 target_link_libraries(bs_io PUBLIC bs_model bs_derive bs_input bs_mesh bs_core
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  PRIVATE TinyGLTF::TinyGLTF)

@@ -1,14 +1,8 @@
 #include "io/gltf_export.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <exception>
 #include <limits>
 #include <map>
@@ -19,6 +13,7 @@
 #include <tiny_gltf.h>
 
 #include "biosketch_version.hpp"
+#include "core/atomic_file.hpp"
 
 namespace bs {
 
@@ -364,52 +359,6 @@ std::expected<tinygltf::Node, std::string> make_node(const ExportNode& n, std::s
   return node;
 }
 
-// Writes all of `bytes` to a temporary file next to `path`, syncs it and renames it over
-// `path`: readers see either the old file or the complete new one.
-std::expected<void, std::string> write_atomically(const std::filesystem::path& path,
-                                                  const std::string& bytes) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) return Fail("cannot create a temporary file in " + dir.string() + ": " + std::strerror(errno));
-  const std::string tmp(name.data());
-  auto fail = [&](const std::string& what) {
-    const std::string msg = what + " " + tmp + ": " + std::strerror(errno);
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    return Fail(msg);
-  };
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return fail("cannot write");
-    }
-    done += static_cast<std::size_t>(w);
-  }
-  // mkstemp makes the file 0600; an exported model is meant to be shared.
-  if (::fchmod(fd, 0644) != 0) return fail("cannot set permissions of");
-  if (::fsync(fd) != 0) return fail("cannot sync");
-  if (::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    return Fail("cannot close " + tmp + ": " + std::strerror(errno));
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string msg = "cannot rename " + tmp + " to " + path.string() + ": " + std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return Fail(msg);
-  }
-  // Make the rename itself durable; failure here does not undo a complete write.
-  if (const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY); dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-  return {};
-}
-
 std::expected<std::string, std::string> build_glb(const ExportScene& scene) {
   const double unit = scene.unit_to_metres;
   if (!std::isfinite(unit) || unit <= 0.0)
@@ -525,9 +474,8 @@ std::expected<void, std::string> export_glb(const std::filesystem::path& path,
                                             const ExportScene& scene) {
   auto bytes = build_glb(scene);
   if (!bytes) return Fail("cannot export " + path.string() + ": " + bytes.error());
-  if (auto ok = write_atomically(path, *bytes); !ok)
-    return Fail("cannot export " + path.string() + ": " + ok.error());
-  return {};
+  // The writer's message names the path already ("cannot write x.glb: ...").
+  return write_file_atomic(path, *bytes);
 }
 
 }  // namespace bs

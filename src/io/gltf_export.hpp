@@ -36,8 +36,8 @@
 // of 3 (triangles) or 2 (lines), a node referencing missing geometry, a non-finite node
 // placement or colour, a unit that is not a finite positive number.
 //
-// The write is atomic: the file is written to a temporary file in the same directory,
-// flushed to disk and renamed over the target, so a crash never leaves half a file.
+// The write is atomic (core/atomic_file.hpp): the target holds the old file or the whole
+// new one, never half a file.
 #include <cstddef>
 #include <expected>
 #include <filesystem>

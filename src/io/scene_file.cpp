@@ -2,10 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <deque>
 #include <optional>
 #include <unordered_map>
@@ -15,11 +12,11 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.hpp"
+#include "core/json_reader.hpp"
+#include "core/number_text.hpp"
 #include "core/paths.hpp"
 #include "core/read_file.hpp"
-#include "input/json_describe.hpp"
-#include "input/number_text.hpp"
-#include "input/trace.hpp"
 
 namespace bs {
 
@@ -194,139 +191,61 @@ void put_array(std::string& out, const char* name, const std::vector<T>& items, 
 }
 
 // ---------------------------------------------------------------------------------------
-// Reading: values of one item (a stamp, a sample, a shape without its parts...)
+// Reading: values of one item (a stamp, a sample, a shape without its parts...), through
+// core/json_reader.hpp's cursor. Places are relative to the item; the streaming reader
+// below puts the item's own place in front.
 
-// A problem with a place relative to the item being read ("radius", "color[3]", "").
-struct FieldError {
-  std::string place;
-  std::string reason;
-};
-
-std::string join_place(std::string_view base, std::string_view rel) {
-  if (base.empty()) return std::string(rel);
-  if (rel.empty()) return std::string(base);
-  if (rel.front() == '[') return std::string(base) + std::string(rel);
-  return std::string(base) + "." + std::string(rel);
-}
-
-std::string describe(const json& v) { return describe_json(v); }
-
-const json& member(const json& obj, const char* name) {
-  const auto it = obj.find(name);
-  if (it == obj.end()) throw FieldError{name, "missing"};
-  return *it;
-}
-
-// Finite by construction: the parser refuses numbers beyond a double, and JSON has no
-// NaN or infinity literals.
-double number_at(const json& v, const std::string& place) {
-  if (!v.is_number()) throw FieldError{place, "expected a number, got " + describe(v)};
-  return v.get<double>();
-}
-
-float float_at(const json& v, const std::string& place) {
-  const double d = number_at(v, place);
-  const float f = static_cast<float>(d);
-  if (!std::isfinite(f)) throw FieldError{place, format_double(d) + " is beyond the range of a float"};
-  return f;
-}
-
-float float_in(const json& v, const std::string& place, float lo, float hi) {
-  const float f = float_at(v, place);
-  if (!(f >= lo && f <= hi))
-    throw FieldError{place, format_float(f) + " is outside [" + format_float(lo) + "," + format_float(hi) + "]"};
-  return f;
-}
-
-float non_negative(const json& v, const std::string& place) {
-  const float f = float_at(v, place);
-  if (f < 0.0f) throw FieldError{place, format_float(f) + " is negative"};
-  return f;
-}
-
-template <int N>
-glm::vec<N, float, glm::defaultp> vec_at(const json& v, const std::string& place) {
-  if (!v.is_array() || v.size() != std::size_t(N))
-    throw FieldError{place, "expected an array of " + std::to_string(N) + " numbers, got " + describe(v)};
-  glm::vec<N, float, glm::defaultp> out;
-  for (int i = 0; i < N; ++i) out[i] = float_at(v[std::size_t(i)], place + "[" + std::to_string(i) + "]");
-  return out;
-}
-
-glm::vec4 color_at(const json& v, const std::string& place) {
-  const glm::vec4 c = vec_at<4>(v, place);
-  for (int i = 0; i < 4; ++i)
-    if (!(c[i] >= 0.0f && c[i] <= 1.0f))
-      throw FieldError{place + "[" + std::to_string(i) + "]", format_float(c[i]) + " is outside [0,1]"};
+glm::vec4 color_at(const JsonCursor& v) {
+  const glm::vec4 c = v.vec4();
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!(c[int(i)] >= 0.0f && c[int(i)] <= 1.0f)) v.at(i).fail(format_float(c[int(i)]) + " is outside [0,1]");
   return c;
 }
 
-std::uint64_t unsigned_at(const json& v, const std::string& place, std::uint64_t max) {
-  if (v.is_number_unsigned()) {
-    const auto u = v.get<std::uint64_t>();
-    if (u > max) throw FieldError{place, std::to_string(u) + " is above " + std::to_string(max)};
-    return u;
-  }
-  if (v.is_number_integer()) throw FieldError{place, std::to_string(v.get<std::int64_t>()) + " is negative"};
-  throw FieldError{place, "expected a non-negative integer, got " + describe(v)};
-}
-
-std::uint32_t id_at(const json& v, const std::string& place) {
-  const auto id = std::uint32_t(unsigned_at(v, place, 0xffffffffu));
-  if (id == 0) throw FieldError{place, "0 is not an id (ids start at 1)"};
+std::uint32_t id_at(const JsonCursor& v) {
+  const auto id = std::uint32_t(v.unsigned_integer(0xffffffffu));
+  if (id == 0) v.fail("0 is not an id (ids start at 1)");
   return id;
 }
 
-bool bool_at(const json& v, const std::string& place) {
-  if (!v.is_boolean()) throw FieldError{place, "expected true or false, got " + describe(v)};
-  return v.get<bool>();
-}
-
-const std::string& string_at(const json& v, const std::string& place) {
-  if (!v.is_string()) throw FieldError{place, "expected a string, got " + describe(v)};
-  return v.get_ref<const std::string&>();
-}
-
-PlaneFrame plane_at(const json& v, const std::string& place) {
-  if (!v.is_object()) throw FieldError{place, "expected an object, got " + describe(v)};
+PlaneFrame plane_at(const JsonCursor& v) {
+  v.object();
   PlaneFrame p;
-  p.origin = vec_at<3>(member(v, "origin"), place + ".origin");
-  p.x_axis = vec_at<3>(member(v, "x_axis"), place + ".x_axis");
-  p.y_axis = vec_at<3>(member(v, "y_axis"), place + ".y_axis");
+  p.origin = v.at("origin").vec3();
+  p.x_axis = v.at("x_axis").vec3();
+  p.y_axis = v.at("y_axis").vec3();
   const float tol = kScenePlaneAxisTolerance;
   for (const auto& [name, axis] : {std::pair{"x_axis", p.x_axis}, std::pair{"y_axis", p.y_axis}}) {
     const double len = glm::length(glm::dvec3(axis));
     if (!(std::abs(len - 1.0) <= tol))
-      throw FieldError{place + "." + name, "length " + format_float(float(len)) + " is not 1 (within " +
-                                               format_float(tol) + ")"};
+      v.fail_at(name, "length " + format_float(float(len)) + " is not 1 (within " + format_float(tol) + ")");
   }
   const double dot = glm::dot(glm::dvec3(p.x_axis), glm::dvec3(p.y_axis));
   if (!(std::abs(dot) <= tol))
-    throw FieldError{place, "x_axis and y_axis are not perpendicular (dot product " + format_float(float(dot)) +
-                                ", allowed within " + format_float(tol) + ")"};
+    v.fail("x_axis and y_axis are not perpendicular (dot product " + format_float(float(dot)) + ", allowed within " +
+           format_float(tol) + ")");
   return p;
 }
 
 // An asset path from the file; see docs/scene-format.md "Imported assets".
-std::string asset_at(const json& v, const std::string& place) {
+std::string asset_at(const JsonCursor& v) {
   if (v.is_null()) return {};
-  if (!v.is_object()) throw FieldError{place, "expected null or {\"path\",\"base\"}, got " + describe(v)};
-  const std::string& path = string_at(member(v, "path"), place + ".path");
-  const std::string& base = string_at(member(v, "base"), place + ".base");
-  if (path.empty()) throw FieldError{place + ".path", "empty (a painted shape has \"asset\": null)"};
+  if (!v.value().is_object()) v.fail("expected null or {\"path\",\"base\"}, got " + describe_json(v.value()));
+  const JsonCursor path_value = v.at("path");
+  const std::string& path = path_value.string();
+  const JsonCursor base_value = v.at("base");
+  const std::string& base = base_value.string();
+  if (path.empty()) path_value.fail("empty (a painted shape has \"asset\": null)");
   if (path.size() > kMaxSceneAssetPathBytes)
-    throw FieldError{place + ".path", "longer than " + std::to_string(kMaxSceneAssetPathBytes) + " bytes"};
+    path_value.fail("longer than " + std::to_string(kMaxSceneAssetPathBytes) + " bytes");
   for (const char c : path)
-    if (static_cast<unsigned char>(c) < 0x20)
-      throw FieldError{place + ".path", "contains a control character"};
+    if (static_cast<unsigned char>(c) < 0x20) path_value.fail("contains a control character");
   if (base == "as_given") return path;
-  if (base != "data_root")
-    throw FieldError{place + ".base", quoted_excerpt(base) + " is not \"data_root\" or \"as_given\""};
+  if (base != "data_root") base_value.fail(quoted_excerpt(base) + " is not \"data_root\" or \"as_given\"");
   const std::filesystem::path rel(path);
-  if (!rel.is_relative())
-    throw FieldError{place + ".path", quoted_excerpt(path) + " is absolute; a data_root path is relative"};
+  if (!rel.is_relative()) path_value.fail(quoted_excerpt(path) + " is absolute; a data_root path is relative");
   for (const auto& part : rel)
-    if (part == "..") throw FieldError{place + ".path", quoted_excerpt(path) + " leaves the data root (\"..\")"};
+    if (part == "..") path_value.fail(quoted_excerpt(path) + " leaves the data root (\"..\")");
   return (data_root() / rel).string();
 }
 
@@ -432,11 +351,6 @@ std::string expected_text(Kind k) {
   return shape_of(k) == JsonShape::array ? "an array" : "an object";
 }
 
-struct Problem {
-  std::string place;
-  std::string reason;
-};
-
 struct Frame {
   Kind kind = Kind::skip;
   bool is_array = false;
@@ -454,10 +368,10 @@ public:
 
   // The first problem in an item (reading goes on, so that a malformed file or a wrong
   // version is reported first, as the more useful message).
-  std::optional<Problem> first_problem;
+  std::optional<JsonError> first_problem;
   // A problem that ended reading at once (hostile sizes, not an object at the top).
-  std::optional<Problem> stopped;
-  std::optional<Problem> malformed;
+  std::optional<JsonError> stopped;
+  std::optional<JsonError> malformed;
   json root;
   Document doc;
 
@@ -483,21 +397,10 @@ public:
   bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) {
     if (ex.id == 406) {
       // "number overflow parsing '1e999'": name the member being read.
-      malformed = Problem{place(), "the number " + last_token + " is too large for a double"};
+      malformed = JsonError{{}, place(), number_overflow_reason(last_token)};
       return false;
     }
-    std::string what = ex.what();
-    std::string where;
-    if (const auto at = what.find(" at line "); at != std::string::npos) {
-      if (const auto colon = what.find(": ", at); colon != std::string::npos) {
-        where = what.substr(at + 1, colon - at - 1);
-        what = what.substr(colon + 2);
-      }
-    } else if (const auto br = what.find("] "); br != std::string::npos) {
-      what = what.substr(br + 2);
-    }
-    malformed = Problem{"", "malformed JSON" + (where.empty() ? std::string() : " " + where) + " (byte " +
-                                std::to_string(position) + "): " + what};
+    malformed = JsonError{{}, {}, malformed_json_reason(ex.what(), position)};
     return false;
   }
 
@@ -519,17 +422,23 @@ private:
   std::string place() const {
     std::string p;
     for (const Frame& f : m_frames) {
-      if (f.is_array) p += "[" + std::to_string(f.index) + "]";
-      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + f.key;
+      if (f.is_array) {
+        p += '[';
+        p += std::to_string(f.index);
+        p += ']';
+      } else if (!f.key.empty()) {
+        if (!p.empty()) p += '.';
+        p += f.key;
+      }
     }
     return p;
   }
 
   void problem(std::string where, std::string reason) {
-    if (!first_problem) first_problem = Problem{std::move(where), std::move(reason)};
+    if (!first_problem) first_problem = JsonError{{}, std::move(where), std::move(reason)};
   }
   bool stop(std::string where, std::string reason) {
-    stopped = Problem{std::move(where), std::move(reason)};
+    stopped = JsonError{{}, std::move(where), std::move(reason)};
     return false;
   }
 
@@ -559,7 +468,7 @@ private:
   }
 
   bool scalar(json v) {
-    if (m_frames.empty()) return stop("", "expected a JSON object at the top level, got " + describe(v));
+    if (m_frames.empty()) return stop("", "expected a JSON object at the top level, got " + describe_json(v));
     Frame& parent = m_frames.back();
     const Kind k = child_kind(parent);
     if (k == Kind::value) {
@@ -569,12 +478,12 @@ private:
     } else if (k == Kind::element) {
       if (!count_item()) return false;
       try {
-        m_elements.push_back(id_at(v, ""));
-      } catch (const FieldError& e) {
+        m_elements.push_back(id_at(JsonCursor(v)));
+      } catch (const JsonError& e) {
         problem(place(), e.reason);
       }
     } else if (k != Kind::skip) {
-      problem(place(), "expected " + expected_text(k) + ", got " + describe(v));
+      problem(place(), "expected " + expected_text(k) + ", got " + describe_json(v));
     }
     advance(parent);
     return true;
@@ -635,8 +544,8 @@ private:
       m_items.pop_back();
       try {
         finish_item(f);
-      } catch (const FieldError& e) {
-        problem(join_place(place(), e.place), e.reason);
+      } catch (const JsonError& e) {
+        problem(join_json_place(place(), e.place), e.reason);
       }
     }
     if (!m_frames.empty()) advance(m_frames.back());
@@ -660,47 +569,50 @@ private:
   }
 
   void finish_item(Frame& f) {
-    const json& o = f.dom;
+    // Streamed members ("samples", "parts"...) are only checked for presence here: their
+    // items were read as they streamed in.
+    const JsonCursor o(f.dom);
     switch (f.kind) {
       case Kind::root: root = std::move(f.dom); break;
       case Kind::sample: {
         StrokeSample s;
-        s.pos = vec_at<2>(member(o, "pos"), "pos");
-        s.pressure = float_in(member(o, "pressure"), "pressure", 0.0f, 1.0f);
-        s.time = number_at(member(o, "time"), "time");
+        s.pos = o.at("pos").vec2();
+        s.pressure = o.at("pressure").float_in(0.0f, 1.0f);
+        s.time = o.at("time").number();
         m_samples.push_back(s);
         break;
       }
       case Kind::stroke: {
         Stroke s;
-        member(o, "samples");
-        s.color = color_at(member(o, "color"), "color");
-        s.width = non_negative(member(o, "width"), "width");
+        o.at("samples");
+        s.color = color_at(o.at("color"));
+        s.width = o.at("width").non_negative_float();
         s.samples = std::move(m_samples);
         doc.ink.push_back(std::move(s));
         break;
       }
       case Kind::stamp: {
         BrushStamp s;
-        s.center = vec_at<2>(member(o, "center"), "center");
-        const float r = float_at(member(o, "radius"), "radius");
+        s.center = o.at("center").vec2();
+        const JsonCursor radius = o.at("radius");
+        const float r = radius.to_float();
         // BrushRegion drops stamps of radius <= 0, so no saved region holds one.
-        if (!(r > 0.0f)) throw FieldError{"radius", format_float(r) + " is not positive"};
+        if (!(r > 0.0f)) radius.fail(format_float(r) + " is not positive");
         s.radius = r;
-        s.erase = bool_at(member(o, "erase"), "erase");
+        s.erase = o.at("erase").boolean();
         m_stamps.push_back(s);
         break;
       }
       case Kind::region:
-        member(o, "stamps");
+        o.at("stamps");
         m_region = BrushRegion();
         for (const BrushStamp& s : m_stamps) m_region.add_stamp(s);
         m_stamps.clear();
         break;
       case Kind::part: {
         ShapePart p;
-        p.frame = plane_at(member(o, "frame"), "frame");
-        member(o, "region");
+        p.frame = plane_at(o.at("frame"));
+        o.at("region");
         p.region = std::move(m_region);
         m_region = BrushRegion();
         m_parts.push_back(std::move(p));
@@ -708,63 +620,63 @@ private:
       }
       case Kind::shape: {
         Shape s;
-        s.id = id_at(member(o, "id"), "id");
-        const std::string& name = string_at(member(o, "category"), "category");
-        const auto category = category_from_name(name);
-        if (!category) throw FieldError{"category", quoted_excerpt(name) + " is not a shape category"};
+        s.id = id_at(o.at("id"));
+        const JsonCursor category_name = o.at("category");
+        const auto category = category_from_name(category_name.string());
+        if (!category) category_name.fail(quoted_excerpt(category_name.string()) + " is not a shape category");
         s.category = *category;
-        s.color = color_at(member(o, "color"), "color");
-        s.revision = unsigned_at(member(o, "revision"), "revision", UINT64_MAX);
-        s.asset = asset_at(member(o, "asset"), "asset");
-        s.asset_offset = vec_at<3>(member(o, "asset_offset"), "asset_offset");
-        member(o, "parts");
+        s.color = color_at(o.at("color"));
+        s.revision = o.at("revision").unsigned_integer();
+        s.asset = asset_at(o.at("asset"));
+        s.asset_offset = o.at("asset_offset").vec3();
+        o.at("parts");
         s.parts = std::move(m_parts);
         doc.shapes.push_back(std::move(s));
         break;
       }
-      case Kind::point: m_points.push_back(vec_at<2>(o, "")); break;
+      case Kind::point: m_points.push_back(o.vec2()); break;
       case Kind::ex_stroke: {
         synth::ExemplarStroke s;
-        member(o, "points");
-        if (m_points.empty()) throw FieldError{"points", "empty (an exemplar stroke has at least one point)"};
-        s.color = color_at(member(o, "color"), "color");
-        s.width = non_negative(member(o, "width"), "width");
+        o.at("points");
+        if (m_points.empty()) o.fail_at("points", "empty (an exemplar stroke has at least one point)");
+        s.color = color_at(o.at("color"));
+        s.width = o.at("width").non_negative_float();
         s.points = std::move(m_points);
         m_ex_strokes.push_back(std::move(s));
         break;
       }
       case Kind::exemplar: {
         synth::Exemplar e;
-        e.frame_min = vec_at<2>(member(o, "frame_min"), "frame_min");
-        e.frame_max = vec_at<2>(member(o, "frame_max"), "frame_max");
+        e.frame_min = o.at("frame_min").vec2();
+        e.frame_max = o.at("frame_max").vec2();
         if (!(e.frame_min.x <= e.frame_max.x && e.frame_min.y <= e.frame_max.y))
-          throw FieldError{"frame_max", "is below frame_min in x or y"};
-        member(o, "strokes");
+          o.fail_at("frame_max", "is below frame_min in x or y");
+        o.at("strokes");
         e.strokes = std::move(m_ex_strokes);
         m_exemplar = std::move(e);
         break;
       }
       case Kind::fibre: {
         FibreField ff;
-        ff.id = id_at(member(o, "id"), "id");
-        ff.plane = plane_at(member(o, "plane"), "plane");
-        ff.k = float_in(member(o, "k"), "k", 1.0f, 64.0f);  // the range texture.k allows
-        ff.depth = float_at(member(o, "depth"), "depth");
-        ff.seed = unsigned_at(member(o, "seed"), "seed", UINT64_MAX);
-        ff.synthesized = bool_at(member(o, "synthesized"), "synthesized");
-        ff.revision = unsigned_at(member(o, "revision"), "revision", UINT64_MAX);
-        member(o, "exemplar");
+        ff.id = id_at(o.at("id"));
+        ff.plane = plane_at(o.at("plane"));
+        ff.k = o.at("k").float_in(1.0f, 64.0f);  // the range texture.k allows
+        ff.depth = o.at("depth").to_float();
+        ff.seed = o.at("seed").unsigned_integer();
+        ff.synthesized = o.at("synthesized").boolean();
+        ff.revision = o.at("revision").unsigned_integer();
+        o.at("exemplar");
         ff.exemplar = std::move(m_exemplar);
         doc.fibres.push_back(std::move(ff));
         break;
       }
       case Kind::fill: {
         ContainerFill fl;
-        fl.id = id_at(member(o, "id"), "id");
-        fl.container = id_at(member(o, "container"), "container");
-        member(o, "elements");
-        fl.seed = unsigned_at(member(o, "seed"), "seed", UINT64_MAX);
-        fl.revision = unsigned_at(member(o, "revision"), "revision", UINT64_MAX);
+        fl.id = id_at(o.at("id"));
+        fl.container = id_at(o.at("container"));
+        o.at("elements");
+        fl.seed = o.at("seed").unsigned_integer();
+        fl.revision = o.at("revision").unsigned_integer();
         fl.elements = std::move(m_elements);
         doc.fills.push_back(std::move(fl));
         break;
@@ -775,29 +687,26 @@ private:
 };
 
 // The header, before anything else: a file of another kind or version fails for that.
-void check_header(const json& root) {
+void check_header(const JsonCursor& root) {
   const auto fmt = root.find("format");
-  if (fmt == root.end()) throw FieldError{"format", "missing (not a Bio-Sketch scene file)"};
-  if (!fmt->is_string() || fmt->get_ref<const std::string&>() != kSceneFormatName)
-    throw FieldError{"format", "expected \"" + std::string(kSceneFormatName) + "\", got " + describe(*fmt)};
-  const auto ver = root.find("version");
-  if (ver == root.end()) throw FieldError{"version", "missing"};
-  if (!ver->is_number_integer()) throw FieldError{"version", "expected an integer, got " + describe(*ver)};
-  if (!ver->is_number_unsigned() || ver->get<std::uint64_t>() != std::uint64_t(kSceneFormatVersion))
-    throw FieldError{"version", "version " + ver->dump() + " is not supported (this build reads version " +
-                                    std::to_string(kSceneFormatVersion) + ")"};
+  if (!fmt) root.fail_at("format", "missing (not a Bio-Sketch scene file)");
+  if (!fmt->value().is_string() || fmt->string() != kSceneFormatName)
+    fmt->fail("expected \"" + std::string(kSceneFormatName) + "\", got " + describe_json(fmt->value()));
+  const JsonCursor version = root.at("version");
+  const std::int64_t v = version.integer(INT64_MIN, INT64_MAX);
+  if (v != kSceneFormatVersion)
+    version.fail("version " + std::to_string(v) + " is not supported (this build reads version " +
+                 std::to_string(kSceneFormatVersion) + ")");
 }
 
 // Whole-document rules: members of the top level, unique ids, references, counters.
-void check_document(const json& root, Document& doc) {
-  for (const char* name : {"ink", "shapes", "fibres", "fills"}) member(root, name);
-  const auto counter = [&](const char* name) {
-    return std::uint32_t(unsigned_at(member(root, name), name, 0xffffffffu));
-  };
+void check_document(const JsonCursor& root, Document& doc) {
+  for (const char* name : {"ink", "shapes", "fibres", "fills"}) root.at(name);
+  const auto counter = [&](const char* name) { return std::uint32_t(root.at(name).unsigned_integer(0xffffffffu)); };
   doc.next_shape_id = counter("next_shape_id");
   doc.next_fibre_id = counter("next_fibre_id");
   doc.next_fill_id = counter("next_fill_id");
-  doc.revision = unsigned_at(member(root, "revision"), "revision", UINT64_MAX);
+  doc.revision = root.at("revision").unsigned_integer();
 
   // Ids unique within their list; the counter above all of them (the editor hands out
   // next_*_id and increments it, so a smaller counter would hand out a used id).
@@ -806,15 +715,16 @@ void check_document(const json& root, Document& doc) {
     std::uint32_t max_id = 0;
     for (std::size_t i = 0; i < items.size(); ++i) {
       const std::uint32_t id = items[i].id;
-      const std::string place = std::string(list) + "[" + std::to_string(i) + "].id";
       if (auto [it, fresh] = seen.emplace(id, i); !fresh)
-        throw FieldError{place, "id " + std::to_string(id) + " is also used by " + list + "[" +
-                                    std::to_string(it->second) + "]"};
+        throw JsonError{{}, std::string(list) + "[" + std::to_string(i) + "].id",
+                        "id " + std::to_string(id) + " is also used by " + list + "[" + std::to_string(it->second) +
+                            "]"};
       max_id = std::max(max_id, id);
     }
     if (!items.empty() && next <= max_id)
-      throw FieldError{counter_name, std::to_string(next) + " is not above the largest id in " + list + " (" +
-                                         std::to_string(max_id) + ")"};
+      throw JsonError{{}, counter_name,
+                      std::to_string(next) + " is not above the largest id in " + list + " (" +
+                          std::to_string(max_id) + ")"};
     return seen;
   };
   const auto shape_ids = check_ids("shapes", doc.shapes, doc.next_shape_id, "next_shape_id");
@@ -825,19 +735,15 @@ void check_document(const json& root, Document& doc) {
     const ContainerFill& f = doc.fills[i];
     const std::string place = "fills[" + std::to_string(i) + "]";
     if (!shape_ids.contains(f.container))
-      throw FieldError{place + ".container", "shape " + std::to_string(f.container) + " does not exist"};
+      throw JsonError{{}, place + ".container", "shape " + std::to_string(f.container) + " does not exist"};
     for (std::size_t k = 0; k < f.elements.size(); ++k)
       if (!shape_ids.contains(f.elements[k]))
-        throw FieldError{place + ".elements[" + std::to_string(k) + "]",
-                         "shape " + std::to_string(f.elements[k]) + " does not exist"};
+        throw JsonError{{}, place + ".elements[" + std::to_string(k) + "]",
+                        "shape " + std::to_string(f.elements[k]) + " does not exist"};
   }
 }
 
 std::string label_of(std::string_view name) { return name.empty() ? std::string("scene") : std::string(name); }
-
-std::string message(const std::string& label, const std::string& place, const std::string& reason) {
-  return label + ": " + (place.empty() ? "" : place + ": ") + reason;
-}
 
 }  // namespace
 
@@ -858,30 +764,29 @@ std::string serialize_document(const Document& doc) {
 
 std::expected<Document, std::string> parse_document(std::string_view text, std::string_view file_label) {
   const std::string label = label_of(file_label);
+  const auto refuse = [&](const JsonError& e) { return std::unexpected(JsonError{label, e.place, e.reason}.message()); };
   if (text.size() > kMaxSceneFileBytes)
-    return std::unexpected(message(label, "", "the scene is " + std::to_string(text.size()) +
-                                                  " bytes, more than the " +
-                                                  std::to_string(kMaxSceneFileBytes >> 20) + " MiB limit"));
+    return refuse({{}, {},
+                   "the scene is " + std::to_string(text.size()) + " bytes, more than the " +
+                       std::to_string(kMaxSceneFileBytes >> 20) + " MiB limit"});
   SceneReader reader;
   json::sax_parse(text.begin(), text.end(), &reader, json::input_format_t::json, /*strict=*/true);
-  if (reader.stopped) return std::unexpected(message(label, reader.stopped->place, reader.stopped->reason));
-  if (reader.malformed) return std::unexpected(message(label, reader.malformed->place, reader.malformed->reason));
-  try {
-    check_header(reader.root);
-    if (reader.first_problem)
-      return std::unexpected(message(label, reader.first_problem->place, reader.first_problem->reason));
-    check_document(reader.root, reader.doc);
-  } catch (const FieldError& e) {
-    return std::unexpected(message(label, e.place, e.reason));
-  }
+  if (reader.stopped) return refuse(*reader.stopped);
+  if (reader.malformed) return refuse(*reader.malformed);
+  auto checked = read_json_guarded_impl(label, [&] {
+    const JsonCursor root(reader.root);
+    check_header(root);
+    if (reader.first_problem) throw *reader.first_problem;
+    check_document(root, reader.doc);
+  });
+  if (!checked) return std::unexpected(checked.error().message());
   return std::move(reader.doc);
 }
 
 std::expected<Document, std::string> load_document(const std::filesystem::path& path) {
   const std::string label = label_of(path.filename().string());
-  const auto fail = [&](std::string reason) { return std::unexpected(message(label, "", std::move(reason))); };
   auto text = read_file_capped(path, kMaxSceneFileBytes);
-  if (!text) return fail(std::move(text.error()));
+  if (!text) return std::unexpected(JsonError{label, {}, std::move(text.error())}.message());
   return parse_document(*text, label);
 }
 
@@ -894,7 +799,7 @@ std::expected<void, std::string> save_document(const std::filesystem::path& path
   // A document that would not load back is refused here, while the person still has it.
   if (auto back = parse_document(text, "document"); !back)
     return std::unexpected("not saved, the document would not load back: " + back.error());
-  return save_text_atomic(path, text);
+  return write_file_atomic(path, text);
 }
 
 }  // namespace bs

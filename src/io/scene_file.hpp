@@ -7,12 +7,13 @@
 //
 // Guarantees:
 // - load_document(save_document(doc)) == doc member by member: floats are written in
-//   their shortest exact spelling (input/number_text.hpp), so they read back bit for bit.
-// - save is atomic (input/trace.hpp save_text_atomic): the target holds the old file or
-//   the whole new one. A document that would not load back is not saved (the check runs
+//   their shortest exact spelling (core/number_text.hpp), so they read back bit for bit.
+// - save is atomic (core/atomic_file.hpp): the target holds the old file or the whole
+//   new one. A document that would not load back is not saved (the check runs
 //   the loader on the text before writing), so a saved scene always opens.
 // - load is strict and never trusts sizes: the first problem is reported as
-//   "file: place: reason" (place like shapes[2].parts[0].region.stamps[17].radius), and
+//   "file: place: reason" (place like shapes[2].parts[0].region.stamps[17].radius; the
+//   values are checked through core/json_reader.hpp's cursor), and
 //   a hostile file is refused by the caps below while it is read, before its arrays are
 //   held in memory (the reader streams; only one small item is ever a JSON tree).
 #include <cstddef>

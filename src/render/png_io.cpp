@@ -2,30 +2,33 @@
 
 #include <stb_image.h>
 #include <stb_image_write.h>
-#include <unistd.h>
+
+#include <string>
+
+#include "core/atomic_file.hpp"
 
 namespace bs {
 
+namespace {
+
+void append_bytes(void* context, void* data, int size) {
+  static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
+}
+
+}  // namespace
+
 std::expected<void, std::string> write_png(const std::filesystem::path& path, int width, int height,
                                            const std::vector<std::uint8_t>& rgba) {
-  if (width < 1 || height < 1) return std::unexpected("empty image (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+  const auto fail = [&](const std::string& why) { return std::unexpected("cannot write " + path.string() + ": " + why); };
+  if (width < 1 || height < 1) return fail("empty image (" + std::to_string(width) + "x" + std::to_string(height) + ")");
   if (rgba.size() != std::size_t(width) * std::size_t(height) * 4)
-    return std::unexpected("pixel buffer holds " + std::to_string(rgba.size()) + " bytes, expected " +
-                           std::to_string(std::size_t(width) * std::size_t(height) * 4));
-  std::filesystem::path tmp = path;
-  tmp += ".tmp" + std::to_string(::getpid());
-  if (!stbi_write_png(tmp.c_str(), width, height, 4, rgba.data(), width * 4)) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    return std::unexpected(path.string() + ": cannot write (missing folder or no permission?)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return std::unexpected(path.string() + ": cannot rename the temporary file: " + ec.message());
-  }
-  return {};
+    return fail("pixel buffer holds " + std::to_string(rgba.size()) + " bytes, expected " +
+                std::to_string(std::size_t(width) * std::size_t(height) * 4));
+  // Encoded in memory, then written by the one atomic writer.
+  std::string png;
+  if (!stbi_write_png_to_func(append_bytes, &png, width, height, 4, rgba.data(), width * 4))
+    return fail("the PNG encoder failed");
+  return write_file_atomic(path, png);
 }
 
 std::expected<RgbaImage, std::string> load_png(const std::filesystem::path& path) {

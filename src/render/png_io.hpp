@@ -15,8 +15,8 @@ struct RgbaImage {
   std::vector<std::uint8_t> pixels;  // width * height * 4
 };
 
-// Writes atomically: to a temporary file next to `path`, then renamed over it, so a
-// reader (a CI job, a kiosk watchdog) never sees half a file.
+// Writes atomically (core/atomic_file.hpp), so a reader (a CI job, a kiosk watchdog)
+// never sees half a file. Errors name the path.
 std::expected<void, std::string> write_png(const std::filesystem::path& path, int width, int height,
                                            const std::vector<std::uint8_t>& rgba);
 std::expected<RgbaImage, std::string> load_png(const std::filesystem::path& path);

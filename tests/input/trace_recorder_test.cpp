@@ -1,9 +1,6 @@
 #include "input/trace_recorder.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -12,17 +9,6 @@
 
 namespace bs {
 namespace {
-
-namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("bs_recorder_test_" + std::to_string(::getpid()));
-  TempDir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 PointerEvent pointer(PointerSource s, PointerPhase phase, double t, glm::vec2 pos, std::int32_t id = 0) {
   PointerEvent e;
@@ -35,20 +21,18 @@ PointerEvent pointer(PointerSource s, PointerPhase phase, double t, glm::vec2 po
 }
 
 TEST(TraceRecorder, RecordsWhatLoadsBackIdentically) {
-  TempDir dir;
-  const fs::path file = dir.path / "session.json";
   {
-    TraceRecorder rec(file, {1280, 800}, 99);
+    TraceRecorder rec({1280, 800}, 99);
     EXPECT_TRUE(rec.record(ActionEvent{"tool.brush", "", 0.0}));
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::move, 0.0, {0.4f, 0.4f})));  // hover
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::down, kSimStep, {0.4f, 0.4f})));
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::move, 2 * kSimStep, {0.45f, 0.4f})));
     EXPECT_TRUE(rec.record(pointer(PointerSource::pen, PointerPhase::up, 3 * kSimStep, {0.5f, 0.4f})));
     EXPECT_TRUE(rec.record(ActionEvent{"timeline.seek", "2.50", 4 * kSimStep}));
-    ASSERT_TRUE(rec.flush());
-    EXPECT_FALSE(rec.dirty());
     EXPECT_EQ(rec.dropped(), 0u);
-    auto back = load_trace(file);
+    // The text joined from the lines kept as recorded is the trace's serialisation.
+    EXPECT_EQ(rec.text(), serialize_trace(rec.trace()));
+    auto back = parse_trace(rec.text(), "session.json");
     ASSERT_TRUE(back) << back.error().message();
     EXPECT_EQ(back->seed, 99u);
     ASSERT_EQ(back->events.size(), 6u);
@@ -58,8 +42,7 @@ TEST(TraceRecorder, RecordsWhatLoadsBackIdentically) {
 }
 
 TEST(TraceRecorder, SanitisesAndDropsWhatWouldNotLoad) {
-  TempDir dir;
-  TraceRecorder rec(dir.path / "s.json", {800, 600}, 1);
+  TraceRecorder rec({800, 600}, 1);
   // Dragged past the window edge: clamped, not dropped.
   EXPECT_TRUE(rec.record(pointer(PointerSource::mouse, PointerPhase::down, 0.1, {-0.2f, 1.3f})));
   EXPECT_EQ(std::get<PointerEvent>(rec.trace().events.back()).pos, glm::vec2(0.0f, 1.0f));
@@ -75,44 +58,33 @@ TEST(TraceRecorder, SanitisesAndDropsWhatWouldNotLoad) {
   EXPECT_FALSE(rec.record(ActionEvent{"tool.ink", "", std::nan("")}));
   EXPECT_EQ(rec.dropped(), 6u);
   EXPECT_EQ(rec.trace().events.size(), 2u);
-  ASSERT_TRUE(rec.flush());
-  EXPECT_TRUE(load_trace(dir.path / "s.json"));
+  EXPECT_TRUE(parse_trace(rec.text(), "s.json"));
 }
 
-TEST(TraceRecorder, FlushesPeriodicallyAndOnDestruction) {
-  TempDir dir;
-  const fs::path file = dir.path / "p.json";
-  {
-    TraceRecorder rec(file, {1280, 800}, 0, TraceRecorderSettings{1.0});
-    rec.record(ActionEvent{"tool.ink", "", 0.0});
-    ASSERT_TRUE(rec.maybe_flush(0.5));
-    EXPECT_FALSE(fs::exists(file));  // not due yet
-    ASSERT_TRUE(rec.maybe_flush(1.0));
-    ASSERT_TRUE(fs::exists(file));
-    EXPECT_EQ(load_trace(file)->events.size(), 1u);
-    rec.record(ActionEvent{"edit.undo", "", 1.2});
-    ASSERT_TRUE(rec.maybe_flush(1.5));  // within the interval of the last save
-    EXPECT_EQ(load_trace(file)->events.size(), 1u);
-  }
-  EXPECT_EQ(load_trace(file)->events.size(), 2u);  // the destructor saved the rest
+TEST(TraceRecorder, AnEmptyRecordingIsAValidTrace) {
+  TraceRecorder rec({640, 480}, 5);
+  EXPECT_EQ(rec.text(), serialize_trace(rec.trace()));
+  auto back = parse_trace(rec.text(), "empty.json");
+  ASSERT_TRUE(back) << back.error().message();
+  EXPECT_EQ(back->view, glm::ivec2(640, 480));
+  EXPECT_TRUE(back->events.empty());
 }
 
 TEST(TraceRecorder, ReplayOfARecordingDeliversAtTheSameSteps) {
   // Live: events reach the core at step k stamped with times in (step k-1, step k].
-  TempDir dir;
-  const fs::path file = dir.path / "r.json";
   std::vector<std::int64_t> live_steps;
+  std::string text;
   {
-    TraceRecorder rec(file, {1280, 800}, 3);
+    TraceRecorder rec({1280, 800}, 3);
     for (int k = 1; k <= 30; ++k) {
       const double t = (k - 0.3) * kSimStep;
       const auto phase = k == 1 ? PointerPhase::down : k == 30 ? PointerPhase::up : PointerPhase::move;
       ASSERT_TRUE(rec.record(pointer(PointerSource::touch, phase, t, {0.01f * k, 0.5f}, 1 << 20)));
       live_steps.push_back(k);
     }
-    ASSERT_TRUE(rec.flush());
+    text = rec.text();
   }
-  auto trace = load_trace(file);
+  auto trace = parse_trace(text, "r.json");
   ASSERT_TRUE(trace);
   TracePlayer player(*trace);
   std::vector<std::int64_t> replay_steps;

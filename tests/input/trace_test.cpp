@@ -1,9 +1,5 @@
 #include "input/trace.hpp"
 
-#include <signal.h>
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 
 namespace bs {
 namespace {
@@ -31,6 +27,11 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+// A fixture's text parsed under its own name, as io/trace_file.hpp load_trace would.
+std::expected<Trace, JsonError> parse_fixture(const std::string& name) {
+  return parse_trace(read_text(kTraces / name), name);
+}
+
 // Message of a trace that must be refused.
 std::string refusal(std::string_view text) {
   auto t = parse_trace(text, "t.json");
@@ -41,22 +42,6 @@ std::string refusal(std::string_view text) {
 std::string with_events(std::string_view events) {
   return std::string(R"({"version":1,"view":[1280,800],"events":[)") + std::string(events) + "]}";
 }
-
-class TempDir {
-public:
-  TempDir() {
-    m_path = fs::temp_directory_path() /
-             ("bs_input_test_" + std::to_string(::getpid()) + "_" + std::to_string(s_count++));
-    fs::remove_all(m_path);
-    fs::create_directories(m_path);
-  }
-  ~TempDir() { fs::remove_all(m_path); }
-  const fs::path& path() const { return m_path; }
-
-private:
-  fs::path m_path;
-  static inline int s_count = 0;
-};
 
 bool same(const InputEvent& a, const InputEvent& b) {
   if (a.index() != b.index()) return false;
@@ -86,7 +71,7 @@ void expect_same(const Trace& a, const Trace& b) {
 }
 
 TEST(Trace, ParsesTheGoodLine) {
-  auto t = load_trace(kTraces / "good_line.json");
+  auto t = parse_fixture("good_line.json");
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->version, 1);
   EXPECT_EQ(t->view, glm::ivec2(1280, 800));
@@ -112,7 +97,7 @@ TEST(Trace, ParsesTheGoodLine) {
 }
 
 TEST(Trace, ParsesEveryField) {
-  auto t = load_trace(kTraces / "good_all_fields.json");
+  auto t = parse_fixture("good_all_fields.json");
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->view, glm::ivec2(1920, 1080));
   EXPECT_EQ(t->seed, 18446744073709551615ull);
@@ -167,31 +152,31 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
        "bad_malformed.json: malformed JSON at line 3, column 1 (byte 95): syntax error while "
        "parsing array - unexpected '{'; expected ']'"},
       {"bad_version.json",
-       "bad_version.json: field \"version\": version 2 is not supported (this build reads version 1)"},
-      {"bad_nan.json", "bad_nan.json: event 0: field \"x\": expected a number, got string \"NaN\""},
+       "bad_version.json: version: version 2 is not supported (this build reads version 1)"},
+      {"bad_nan.json", "bad_nan.json: events[0].x: expected a number, got string \"NaN\""},
       {"bad_huge_number.json",
-       "bad_huge_number.json: event 1: field \"p\": the number 1e999 is too large for a double"},
-      {"bad_x_range.json", "bad_x_range.json: event 3: field \"x\": 1.7 is outside [0,1]"},
+       "bad_huge_number.json: events[1].p: the number 1e999 is too large for a double"},
+      {"bad_x_range.json", "bad_x_range.json: events[3].x: 1.7 is outside [0,1]"},
       {"bad_time_backwards.json",
-       "bad_time_backwards.json: event 2: field \"t\": 1.2 is earlier than the previous event's 1.5"},
+       "bad_time_backwards.json: events[2].t: 1.2 is earlier than the previous event's 1.5"},
       {"bad_unknown_type.json",
-       "bad_unknown_type.json: event 0: field \"type\": \"stylus\" is not one of pen|touch|mouse|action"},
+       "bad_unknown_type.json: events[0].type: \"stylus\" is not one of pen|touch|mouse|action"},
       {"bad_unknown_action.json",
-       "bad_unknown_action.json: event 1: field \"name\": \"tool.hammer\" is not a known action "
+       "bad_unknown_action.json: events[1].name: \"tool.hammer\" is not a known action "
        "(docs/actions.md)"},
-      {"bad_missing_field.json", "bad_missing_field.json: event 0: field \"y\": missing"},
+      {"bad_missing_field.json", "bad_missing_field.json: events[0].y: missing"},
       {"bad_move_without_down.json",
-       "bad_move_without_down.json: event 2: field \"phase\": \"move\" for id 1, which is not down"},
+       "bad_move_without_down.json: events[2].phase: \"move\" for id 1, which is not down"},
       {"bad_unknown_phase.json",
-       "bad_unknown_phase.json: event 0: field \"phase\": \"press\" is not one of "
+       "bad_unknown_phase.json: events[0].phase: \"press\" is not one of "
        "down|move|hover|up|cancel"},
       {"bad_action_value.json",
-       "bad_action_value.json: event 0: field \"value\": expected a number, got string \"soon\""},
+       "bad_action_value.json: events[0].value: expected a number, got string \"soon\""},
       {"bad_missing_value.json",
-       "bad_missing_value.json: event 0: field \"value\": missing; camera.preset needs one of "
+       "bad_missing_value.json: events[0].value: missing; camera.preset needs one of "
        "front|top|side"},
-      {"bad_view.json", "bad_view.json: field \"view\": 0 is outside [1,16384]"},
-      {"bad_negative_time.json", "bad_negative_time.json: event 0: field \"t\": -0.5 is negative"},
+      {"bad_view.json", "bad_view.json: view[1]: 0 is outside [1,16384]"},
+      {"bad_negative_time.json", "bad_negative_time.json: events[0].t: -0.5 is negative"},
       {"bad_not_json_object.json", "bad_not_json_object.json: expected a JSON object, got an array of 3"},
   };
   std::set<std::string> on_disk;
@@ -201,7 +186,7 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
   }
   for (const std::string& name : on_disk) {
     ASSERT_TRUE(expected.count(name)) << name << " has no expected message in this test";
-    auto t = load_trace(kTraces / name);
+    auto t = parse_fixture(name);
     ASSERT_FALSE(t) << name << " was accepted";
     EXPECT_EQ(t.error().message(), expected.at(name));
     EXPECT_EQ(t.error().file, name);
@@ -210,132 +195,137 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
 }
 
 TEST(Trace, ErrorFieldsAreStructured) {
-  auto t = load_trace(kTraces / "bad_x_range.json");
+  auto t = parse_fixture("bad_x_range.json");
   ASSERT_FALSE(t);
-  EXPECT_EQ(t.error().event_index, 3);
-  EXPECT_EQ(t.error().field, "x");
+  EXPECT_EQ(t.error().file, "bad_x_range.json");
+  EXPECT_EQ(t.error().place, "events[3].x");
   EXPECT_EQ(t.error().reason, "1.7 is outside [0,1]");
-  auto v = load_trace(kTraces / "bad_version.json");
+  auto v = parse_fixture("bad_version.json");
   ASSERT_FALSE(v);
-  EXPECT_EQ(v.error().event_index, -1);
+  EXPECT_EQ(v.error().place, "version");
+  // Outside any value: no place, and the message is "file: reason".
+  auto m = parse_fixture("bad_malformed.json");
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.error().place, "");
+  EXPECT_EQ(m.error().message().rfind("bad_malformed.json: malformed JSON", 0), 0u);
 }
 
 TEST(Trace, RefusesTopLevelProblems) {
   EXPECT_EQ(refusal(""), "t.json: malformed JSON at line 1, column 1 (byte 1): syntax error while "
                          "parsing value - unexpected end of input; expected '[', '{', or a literal");
-  EXPECT_EQ(refusal(R"({"view":[1,1],"events":[]})"), "t.json: field \"version\": missing");
+  EXPECT_EQ(refusal(R"({"view":[1,1],"events":[]})"), "t.json: version: missing");
   EXPECT_EQ(refusal(R"({"version":"1","view":[1,1],"events":[]})"),
-            "t.json: field \"version\": expected an integer, got string \"1\"");
+            "t.json: version: expected an integer, got string \"1\"");
   EXPECT_EQ(refusal(R"({"version":1.0,"view":[1,1],"events":[]})"),
-            "t.json: field \"version\": expected an integer, got number 1");
-  EXPECT_EQ(refusal(R"({"version":1,"events":[]})"), "t.json: field \"view\": missing");
+            "t.json: version: expected an integer, got number 1");
+  EXPECT_EQ(refusal(R"({"version":1,"events":[]})"), "t.json: view: missing");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280],"events":[]})"),
-            "t.json: field \"view\": expected [width,height] in pixels, got an array of 1");
+            "t.json: view: expected [width,height] in pixels, got an array of 1");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800.5],"events":[]})"),
-            "t.json: field \"view\": expected an integer, got number 800.5");
+            "t.json: view[1]: expected an integer, got number 800.5");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,-800],"events":[]})"),
-            "t.json: field \"view\": -800 is outside [1,16384]");
+            "t.json: view[1]: -800 is outside [1,16384]");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"seed":-3,"events":[]})"),
-            "t.json: field \"seed\": -3 is negative");
+            "t.json: seed: -3 is negative");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"seed":1.5,"events":[]})"),
-            "t.json: field \"seed\": expected an unsigned integer, got number 1.5");
-  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800]})"), "t.json: field \"events\": missing");
+            "t.json: seed: expected a non-negative integer, got number 1.5");
+  EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800]})"), "t.json: events: missing");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"events":{}})"),
-            "t.json: field \"events\": expected an array, got an object");
+            "t.json: events: expected an array, got an object");
   EXPECT_EQ(refusal(R"({"version":1,"view":[1280,800],"events":[],"colour":3})"),
-            "t.json: field \"colour\": unknown field (a trace has version, view, seed, events)");
+            "t.json: colour: unknown field (a trace has version, view, seed, events)");
   EXPECT_EQ(refusal(R"({"version":1,"version":1,"view":[1280,800],"events":[]})"),
-            "t.json: field \"version\": appears twice");
+            "t.json: version: appears twice");
   // The version is reported before event problems: a newer file fails for the right reason.
   EXPECT_EQ(refusal(R"({"events":[{"t":0,"type":"hologram"}],"version":3,"view":[1,1]})"),
-            "t.json: field \"version\": version 3 is not supported (this build reads version 1)");
+            "t.json: version: version 3 is not supported (this build reads version 1)");
 }
 
 TEST(Trace, RefusesBadEvents) {
   const std::string down = R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5},)";
-  EXPECT_EQ(refusal(with_events("3")), "t.json: event 0: expected an object, got number 3");
-  EXPECT_EQ(refusal(with_events("[]")), "t.json: event 0: expected an object, got an array of 0");
-  EXPECT_EQ(refusal(with_events(R"({"type":"pen"})")), "t.json: event 0: field \"t\": missing");
+  EXPECT_EQ(refusal(with_events("3")), "t.json: events[0]: expected an object, got number 3");
+  EXPECT_EQ(refusal(with_events("[]")), "t.json: events[0]: expected an object, got an array of 0");
+  EXPECT_EQ(refusal(with_events(R"({"type":"pen"})")), "t.json: events[0].t: missing");
   EXPECT_EQ(refusal(with_events(R"({"t":"0","type":"pen"})")),
-            "t.json: event 0: field \"t\": expected a number, got string \"0\"");
-  EXPECT_EQ(refusal(with_events(R"({"t":0})")), "t.json: event 0: field \"type\": missing");
+            "t.json: events[0].t: expected a number, got string \"0\"");
+  EXPECT_EQ(refusal(with_events(R"({"t":0})")), "t.json: events[0].type: missing");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"pressure":1})")),
-            "t.json: event 0: field \"pressure\": unknown field for a pointer event");
+            "t.json: events[0].pressure: unknown field for a pointer event");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"x":0.6,"y":0.5})")),
-            "t.json: event 0: field \"x\": appears twice");
+            "t.json: events[0].x: appears twice");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":-0.01})")),
-            "t.json: event 0: field \"y\": -0.01 is outside [0,1]");
+            "t.json: events[0].y: -0.01 is outside [0,1]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"p":1.5})")),
-            "t.json: event 0: field \"p\": 1.5 is outside [0,1]");
+            "t.json: events[0].p: 1.5 is outside [0,1]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"p":null})")),
-            "t.json: event 0: field \"p\": expected a number, got null");
+            "t.json: events[0].p: expected a number, got null");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":-1e400,"y":0.5})")),
-            "t.json: event 0: field \"x\": the number -1e400 is too large for a double");
+            "t.json: events[0].x: the number -1e400 is too large for a double");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":-1})")),
-            "t.json: event 0: field \"id\": -1 is outside [0,2147483647]");
+            "t.json: events[0].id: -1 is outside [0,2147483647]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":2.5})")),
-            "t.json: event 0: field \"id\": expected an integer, got number 2.5");
+            "t.json: events[0].id: expected an integer, got number 2.5");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"id":4294967296})")),
-            "t.json: event 0: field \"id\": 4294967296 is outside [0,2147483647]");
+            "t.json: events[0].id: 4294967296 is outside [0,2147483647]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[1]})")),
-            "t.json: event 0: field \"tilt\": expected an array of two numbers [tx,ty], got an array of 1");
+            "t.json: events[0].tilt: expected an array of two numbers [tx,ty], got an array of 1");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[0,95]})")),
-            "t.json: event 0: field \"tilt\": 95 is outside [-90,90]");
+            "t.json: events[0].tilt[1]: 95 is outside [-90,90]");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"tilt":[1,2]})")),
-            "t.json: event 0: field \"tilt\": only a pen has a tilt");
+            "t.json: events[0].tilt: only a pen has a tilt");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"eraser":true})")),
-            "t.json: event 0: field \"eraser\": only a pen has an eraser");
+            "t.json: events[0].eraser: only a pen has an eraser");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"eraser":1})")),
-            "t.json: event 0: field \"eraser\": expected true or false, got number 1");
+            "t.json: events[0].eraser: expected true or false, got number 1");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"size":2})")),
-            "t.json: event 0: field \"size\": 2 is outside [0,1]");
+            "t.json: events[0].size: 2 is outside [0,1]");
   // Phase sequences.
   EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"pen","phase":"down","x":0.5,"y":0.5})")),
-            "t.json: event 1: field \"phase\": \"down\" for id 0, which is already down");
+            "t.json: events[1].phase: \"down\" for id 0, which is already down");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"up","x":0.5,"y":0.5})")),
-            "t.json: event 0: field \"phase\": \"up\" for id 0, which is not down");
+            "t.json: events[0].phase: \"up\" for id 0, which is not down");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"cancel","x":0.5,"y":0.5,"id":4})")),
-            "t.json: event 0: field \"phase\": \"cancel\" for id 4, which is not down");
+            "t.json: events[0].phase: \"cancel\" for id 4, which is not down");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"move","x":0.5,"y":0.5})")),
-            "t.json: event 0: field \"phase\": \"move\" for id 0, which is not down (a pen or "
+            "t.json: events[0].phase: \"move\" for id 0, which is not down (a pen or "
             "mouse moving with nothing pressed is \"hover\")");
   EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"pen","phase":"hover","x":0.5,"y":0.5})")),
-            "t.json: event 1: field \"phase\": \"hover\" for id 0, which is down");
+            "t.json: events[1].phase: \"hover\" for id 0, which is down");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"touch","phase":"hover","x":0.5,"y":0.5})")),
-            "t.json: event 0: field \"phase\": a touch cannot hover");
+            "t.json: events[0].phase: a touch cannot hover");
   EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"touch","phase":"move","x":0.5,"y":0.5})")),
-            "t.json: event 1: field \"type\": id 0 is down as a pen, not a touch");
+            "t.json: events[1].type: id 0 is down as a pen, not a touch");
   EXPECT_EQ(refusal(with_events(down + R"({"t":0.1,"type":"touch","phase":"down","x":0.5,"y":0.5})")),
-            "t.json: event 1: field \"type\": id 0 is down as a pen, not a touch");
+            "t.json: events[1].type: id 0 is down as a pen, not a touch");
   // Actions.
-  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action"})")), "t.json: event 0: field \"name\": missing");
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action"})")), "t.json: events[0].name: missing");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":7})")),
-            "t.json: event 0: field \"name\": expected a string, got number 7");
+            "t.json: events[0].name: expected a string, got number 7");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"edit.undo","value":"x"})")),
-            "t.json: event 0: field \"value\": edit.undo takes no value");
+            "t.json: events[0].value: edit.undo takes no value");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"timeline.seek"})")),
-            "t.json: event 0: field \"value\": missing; timeline.seek needs a number >= 0");
+            "t.json: events[0].value: missing; timeline.seek needs a number >= 0");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"timeline.seek","value":-2})")),
-            "t.json: event 0: field \"value\": timeline.seek: -2 must be >= 0");
+            "t.json: events[0].value: timeline.seek: -2 must be >= 0");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.zoom","value":0})")),
-            "t.json: event 0: field \"value\": camera.zoom: 0 must be > 0");
+            "t.json: events[0].value: camera.zoom: 0 must be > 0");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":[1,2]})")),
-            "t.json: event 0: field \"value\": expected a string, got an array of 2");
+            "t.json: events[0].value: expected a string, got an array of 2");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"camera.pan","value":"1,2"})")),
-            "t.json: event 0: field \"value\": camera.pan: \"1,2\" is not two numbers \"dx dy\"");
+            "t.json: events[0].value: camera.pan: \"1,2\" is not two numbers \"dx dy\"");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"kiosk.scenario","value":""})")),
-            "t.json: event 0: field \"value\": empty; kiosk.scenario needs a text value");
+            "t.json: events[0].value: empty; kiosk.scenario needs a text value");
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"tool.ink","x":1})")),
-            "t.json: event 0: field \"x\": unknown field for an action");
+            "t.json: events[0].x: unknown field for an action");
   // Only the first bad event is reported.
   EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"action","name":"tool.ink"},{"t":1,"type":"x"},{"t":2,"type":"y"})")),
-            "t.json: event 1: field \"type\": \"x\" is not one of pen|touch|mouse|action");
+            "t.json: events[1].type: \"x\" is not one of pen|touch|mouse|action");
 }
 
 TEST(Trace, StringsLikeNanAndInfinityAreWrongTypes) {
   for (const char* v : {"\"NaN\"", "\"nan\"", "\"Infinity\"", "\"-inf\""}) {
     const std::string e = std::string(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":)") + v + "}";
-    EXPECT_NE(refusal(with_events(e)).find("field \"y\": expected a number, got string"), std::string::npos) << v;
+    EXPECT_NE(refusal(with_events(e)).find("events[0].y: expected a number, got string"), std::string::npos) << v;
   }
   // JSON itself has no NaN literal.
   EXPECT_NE(refusal(with_events(R"({"t":NaN,"type":"pen"})")).find("malformed JSON at line 1"),
@@ -347,35 +337,30 @@ TEST(Trace, RefusesTooManyEvents) {
   std::string events;
   events.reserve(2 * (kMaxTraceEvents + 1));
   for (std::size_t i = 0; i <= kMaxTraceEvents; ++i) events += i ? ",0" : "0";
-  EXPECT_EQ(refusal(with_events(events)), "t.json: field \"events\": more than 2000000 events");
+  EXPECT_EQ(refusal(with_events(events)), "t.json: events: more than 2000000 events");
 }
 
 TEST(Trace, RefusesHugeInput) {
   const std::string huge(std::size_t(kMaxTraceBytes) + 1, ' ');
   EXPECT_EQ(refusal(huge), "t.json: the trace is 67108865 bytes, more than the 64 MiB limit");
-
-  TempDir dir;
-  const fs::path big = dir.path() / "big.json";
-  { std::ofstream(big) << "{"; }
-  fs::resize_file(big, kMaxTraceBytes + 4096);  // sparse: cheap to make
-  auto t = load_trace(big);
-  ASSERT_FALSE(t);
-  EXPECT_EQ(t.error().message(), "big.json: the file is 67112960 bytes, more than the 64 MiB limit");
 }
 
-TEST(Trace, RefusesUnreadableFiles) {
-  auto missing = load_trace("/nonexistent/dir/none.json");
-  ASSERT_FALSE(missing);
-  EXPECT_EQ(missing.error().message(),
-            "none.json: cannot read /nonexistent/dir/none.json: No such file or directory");
-  TempDir dir;
-  auto is_dir = load_trace(dir.path());
-  ASSERT_FALSE(is_dir);
-  EXPECT_NE(is_dir.error().message().find("it is a directory"), std::string::npos);
+// The place counts every event the streaming reader went past, deep into a long trace.
+TEST(Trace, PlaceOfAnEventDeepInALongTrace) {
+  std::string events;
+  for (int i = 0; i < 100000; ++i) {
+    const char* x = i == 77777 ? "1.25" : "0.5";
+    events += std::string(i ? "," : "") + R"({"t":)" + std::to_string(i) + R"(,"type":"mouse","phase":"hover","x":)" +
+              x + R"(,"y":0.5})";
+  }
+  EXPECT_EQ(refusal(with_events(events)), "t.json: events[77777].x: 1.25 is outside [0,1]");
+  // An element that is itself nested: the place goes on inside it.
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"pen","phase":"down","x":0.5,"y":0.5,"tilt":[0,"up"]})")),
+            "t.json: events[0].tilt[1]: expected a number, got string \"up\"");
 }
 
 TEST(Trace, RoundTripIsExact) {
-  auto t = load_trace(kTraces / "good_all_fields.json");
+  auto t = parse_fixture("good_all_fields.json");
   ASSERT_TRUE(t) << t.error().message();
   const std::string text = serialize_trace(*t);
   auto back = parse_trace(text, "round.json");
@@ -422,70 +407,6 @@ TEST(Trace, SerializedHoverAndDefaults) {
             "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
             "{\"t\":0,\"type\":\"mouse\",\"phase\":\"hover\",\"x\":0.5,\"y\":0.25}\n]}\n");
   EXPECT_EQ(serialize_trace(Trace{}), "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
-}
-
-TEST(Trace, AtomicSaveWritesTheWholeFile) {
-  TempDir dir;
-  auto t = load_trace(kTraces / "good_line.json");
-  ASSERT_TRUE(t);
-  const fs::path out = dir.path() / "session.json";
-  { std::ofstream(out) << "old"; }
-  ASSERT_TRUE(save_trace_atomic(out, *t));
-  EXPECT_EQ(read_text(out), serialize_trace(*t));
-  auto back = load_trace(out);
-  ASSERT_TRUE(back);
-  expect_same(*t, *back);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
-  const auto perms = fs::status(out).permissions();
-  EXPECT_NE(perms & fs::perms::others_read, fs::perms::none);
-}
-
-TEST(Trace, AtomicSaveToMissingDirectoryFails) {
-  TempDir dir;
-  auto r = save_trace_atomic(dir.path() / "no" / "such" / "x.json", Trace{});
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("cannot create a temporary file in"), std::string::npos) << r.error();
-  EXPECT_NE(r.error().find("No such file or directory"), std::string::npos) << r.error();
-  auto onto_dir = save_trace_atomic(dir.path(), Trace{});
-  EXPECT_FALSE(onto_dir);
-}
-
-// Disk full in the middle of writing: a file-size limit makes write() fail after a few
-// kilobytes (this works as root too, unlike a read-only directory). The old file must be
-// left exactly as it was and no temporary file may remain.
-TEST(Trace, FailedSaveLeavesTheOldFileUntouched) {
-  TempDir dir;
-  const fs::path out = dir.path() / "session.json";
-  { std::ofstream(out) << "previous complete trace"; }
-  Trace big;
-  for (int i = 0; i < 2000; ++i) big.events.push_back(ActionEvent{"edit.undo", "", double(i)});
-
-  rlimit old{};
-  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
-  auto* old_handler = ::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = old;
-  small.rlim_cur = 4096;
-  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-  auto r = save_trace_atomic(out, big);
-  ::setrlimit(RLIMIT_FSIZE, &old);
-  ::signal(SIGXFSZ, old_handler);
-
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().find("cannot write"), std::string::npos) << r.error();
-  EXPECT_EQ(read_text(out), "previous complete trace");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
-}
-
-TEST(Trace, ReadOnlyDirectoryFailsCleanly) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions (covered by the size-limit test)";
-  TempDir dir;
-  const fs::path out = dir.path() / "session.json";
-  { std::ofstream(out) << "keep"; }
-  fs::permissions(dir.path(), fs::perms::owner_read | fs::perms::owner_exec);
-  auto r = save_trace_atomic(out, Trace{});
-  fs::permissions(dir.path(), fs::perms::owner_all);
-  ASSERT_FALSE(r);
-  EXPECT_EQ(read_text(out), "keep");
 }
 
 }  // namespace

@@ -4,8 +4,7 @@ add_executable(test_gltf
   gltf_import_test.cpp
   gltf_hostile_test.cpp
 )
-target_link_libraries(test_gltf PRIVATE bs_io bs_mesh bs_test_util nlohmann_json::nlohmann_json
-                      GTest::gtest_main)
+target_link_libraries(test_gltf PRIVATE bs_io bs_mesh bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_gltf DISCOVERY_TIMEOUT 60)
 
 # The Khronos glTF validator on a sample export. It needs node and the npm package pinned in
@@ -19,8 +18,12 @@ add_test(NAME gltf_validator_sample
           ${CMAKE_CURRENT_SOURCE_DIR}/run_gltf_validator.js)
 set_tests_properties(gltf_validator_sample PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
+# Trace files: load/save and the recorder's saving (io/trace_file.hpp).
+add_executable(test_trace_file trace_file_test.cpp)
+target_link_libraries(test_trace_file PRIVATE bs_io bs_test_util GTest::gtest_main)
+gtest_discover_tests(test_trace_file DISCOVERY_TIMEOUT 60)
+
 # The scene file: save/load of the document as JSON (io/scene_file.hpp).
 add_executable(test_scene_file scene_file_test.cpp)
-target_link_libraries(test_scene_file PRIVATE bs_io bs_test_util nlohmann_json::nlohmann_json
-                      GTest::gtest_main)
+target_link_libraries(test_scene_file PRIVATE bs_io bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_scene_file DISCOVERY_TIMEOUT 60)

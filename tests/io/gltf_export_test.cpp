@@ -1,5 +1,8 @@
 #include "io/gltf_export.hpp"
 
+#include <signal.h>
+#include <sys/resource.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,6 +267,40 @@ TEST(GltfExport, FailedExportLeavesPreviousFileIntact) {
   auto r = export_glb(dir / "missing" / "x.glb", scene);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().find("temporary file"), std::string::npos) << r.error();
+}
+
+// The export writes through core/atomic_file.hpp: a write that fails half way (a file-size
+// limit, as a full disk would) leaves the previous export whole and no temporary file;
+// a place where no file can be made is refused with the path.
+TEST(GltfExport, AFailedWriteLeavesThePreviousExport) {
+  ScratchDir dir("atomic_write");
+  const TriMesh good = gltf_test::cube();
+  ExportScene scene;
+  scene.meshes.push_back({"cube", &good, {1, 1, 1, 1}, false});
+  const auto out = dir / "keep.glb";
+  ASSERT_TRUE(export_glb(out, scene));
+  const auto before = gltf_test::read_bytes(out);
+  const TriMesh big = gltf_test::sphere(1.0f, 32, 64);
+  scene.meshes[0].mesh = &big;
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto* old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = before.size() + 512;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const auto r = export_glb(out, scene);
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  ::signal(SIGXFSZ, old_handler);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().rfind("cannot write " + out.string() + ": ", 0), 0u) << r.error();
+  EXPECT_EQ(gltf_test::read_bytes(out), before);
+  EXPECT_TRUE(only_file_in(dir.path(), "keep.glb"));
+
+  const auto under_file = dir / "keep.glb" / "x.glb";
+  const auto n = export_glb(under_file, scene);
+  ASSERT_FALSE(n);
+  EXPECT_NE(n.error().find(under_file.string()), std::string::npos) << n.error();
+  EXPECT_NE(n.error().find("Not a directory"), std::string::npos) << n.error();
 }
 
 TEST(GltfExport, BadIndicesAndReferencesAreRefused) {

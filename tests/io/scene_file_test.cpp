@@ -384,6 +384,16 @@ TEST_F(SceneFiles, FailedSaveIntoMissingDirectoryLeavesNothing) {
   EXPECT_TRUE(dir_entries().empty());
 }
 
+TEST_F(SceneFiles, FailedSaveUnderARegularFileNamesThePath) {
+  write_all(m_dir / "plain", "keep");
+  const fs::path target = m_dir / "plain" / "scene.json";
+  const auto r = save_document(target, rich_document());
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error().rfind("cannot write " + target.string() + ": ", 0), 0u) << r.error();
+  EXPECT_NE(r.error().find("Not a directory"), std::string::npos) << r.error();
+  EXPECT_EQ(dir_entries(), (std::vector<std::string>{"plain"}));
+}
+
 TEST_F(SceneFiles, FailedSaveOverADirectoryKeepsItAndLeavesNoTemporary) {
   const fs::path target = m_dir / "scene.json";
   fs::create_directory(target);
@@ -518,6 +528,18 @@ TEST(SceneRefusals, NumberTooLargeForADoubleNamesItsPlace) {
   const std::string e = refusal(text);
   EXPECT_NE(e.find("bad.json: shapes[2].parts[0].region.stamps[17].radius: the number 1e999 is too large"),
             std::string::npos) << e;
+}
+
+// The whole message for a value deep inside: file, the full path to it, the reason.
+TEST(SceneRefusals, DeepValueGivesTheWholePath) {
+  json j = json::parse(serialize_document(rich_document()));
+  j["shapes"][2]["parts"][1]["region"]["stamps"][11]["center"][1] = "down";
+  EXPECT_EQ(refusal(j.dump()),
+            "bad.json: shapes[2].parts[1].region.stamps[11].center[1]: expected a number, got string \"down\"");
+  j = json::parse(serialize_document(rich_document()));
+  j["fibres"][0]["exemplar"]["strokes"][2]["points"][1] = {0.5, 1e300};
+  EXPECT_EQ(refusal(j.dump()),
+            "bad.json: fibres[0].exemplar.strokes[2].points[1][1]: 1e+300 is beyond the range of a float");
 }
 
 TEST(SceneRefusals, RepeatedMember) {

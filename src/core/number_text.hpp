@@ -1,7 +1,9 @@
 #pragma once
-// Numbers as text for traces, action values and messages. Shortest round-trip spelling
-// (std::to_chars), so a value written and read back is the same bit pattern, and a
-// strict reader that refuses anything but one whole finite decimal number.
+// Numbers and strings as text for files and messages: traces, action values, scene files,
+// the JSON reader's refusals. Shortest round-trip spelling (std::to_chars), so a value
+// written and read back is the same bit pattern, and a strict reader that refuses
+// anything but one whole finite decimal number.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,10 +18,6 @@ std::string format_double(double v);
 std::string format_float(float v);
 // A whole, finite decimal number (no leading/trailing spaces, no "nan"/"inf"), or nothing.
 std::optional<double> parse_finite_number(std::string_view text);
-
-}  // namespace bs
-
-namespace bs {
 
 // `"text"` for messages, cut to `max_chars` with "..." so a huge string cannot flood a log.
 std::string quoted_excerpt(std::string_view text, std::size_t max_chars = 60);

@@ -1,4 +1,4 @@
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 
 #include <charconv>
 #include <cstdint>
@@ -32,9 +32,6 @@ std::optional<double> parse_finite_number(std::string_view text) {
   return v;
 }
 
-}  // namespace bs
-
-namespace bs {
 
 std::string quoted_excerpt(std::string_view text, std::size_t max_chars) {
   std::string out = "\"";
