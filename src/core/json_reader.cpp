@@ -137,13 +137,12 @@ std::string count_text(std::size_t min_size, std::size_t max_size) {
 }  // namespace
 
 std::size_t JsonCursor::array(std::size_t min_size, std::size_t max_size, std::string_view expected) const {
-  const std::string want = expected.empty() ? (min_size == 0 && max_size == SIZE_MAX ? std::string("an array")
-                                                                                     : count_text(min_size, max_size))
-                                            : std::string(expected);
-  if (!m_value->is_array()) fail("expected " + want + ", got " + describe_json(*m_value));
-  const std::size_t n = m_value->size();
-  if (n < min_size || n > max_size) fail("expected " + want + ", got " + describe_json(*m_value));
-  return n;
+  const std::size_t n = m_value->is_array() ? m_value->size() : 0;
+  if (m_value->is_array() && n >= min_size && n <= max_size) return n;
+  // Only a refusal spells out what was wanted (this runs for every point of a file).
+  std::string want(expected);
+  if (want.empty()) want = min_size == 0 && max_size == SIZE_MAX ? std::string("an array") : count_text(min_size, max_size);
+  fail("expected " + want + ", got " + describe_json(*m_value));
 }
 
 JsonCursor JsonCursor::at(std::size_t index) const {
@@ -238,9 +237,11 @@ std::size_t JsonCursor::one_of(std::initializer_list<std::string_view> names) co
 
 namespace {
 
+constexpr std::string_view kVecText[] = {"", "", "an array of 2 numbers", "an array of 3 numbers", "an array of 4 numbers"};
+
 template <int N>
 glm::vec<N, float, glm::defaultp> vec_of(const JsonCursor& c) {
-  c.array(N, N, "an array of " + std::to_string(N) + " numbers");
+  c.array(N, N, kVecText[N]);
   glm::vec<N, float, glm::defaultp> out;
   for (int i = 0; i < N; ++i) out[i] = c.at(std::size_t(i)).to_float();
   return out;
@@ -252,9 +253,9 @@ glm::vec2 JsonCursor::vec2() const { return vec_of<2>(*this); }
 glm::vec3 JsonCursor::vec3() const { return vec_of<3>(*this); }
 glm::vec4 JsonCursor::vec4() const { return vec_of<4>(*this); }
 
-std::expected<void, JsonError> read_json_guarded_impl(std::string_view file, const std::function<void()>& read) {
+std::expected<void, JsonError> run_json_checks(std::string_view file, const std::function<void()>& checks) {
   try {
-    read();
+    checks();
   } catch (JsonError& e) {
     e.file = file;
     return std::unexpected(std::move(e));

@@ -118,14 +118,15 @@ private:
   std::string m_place;
 };
 
-// Runs `read` (which throws JsonError) and gives its result or the error with `file`
-// filled in. nlohmann exceptions (a reader bug: a getter used on the wrong type) become
-// errors too rather than escaping.
-std::expected<void, JsonError> read_json_guarded_impl(std::string_view file, const std::function<void()>& read);
+// Runs `checks` (which throw JsonError) and gives the first refusal with `file` filled
+// in. nlohmann exceptions (a reader bug: a tree used as the wrong type) become errors too
+// rather than escaping.
+std::expected<void, JsonError> run_json_checks(std::string_view file, const std::function<void()>& checks);
+// The same for a reader that returns what it read.
 template <class T, class F>
 std::expected<T, JsonError> read_json_guarded(std::string_view file, F&& read) {
   std::optional<T> out;
-  if (auto r = read_json_guarded_impl(file, [&] { out.emplace(read()); }); !r) return std::unexpected(r.error());
+  if (auto r = run_json_checks(file, [&] { out.emplace(read()); }); !r) return std::unexpected(r.error());
   return std::move(*out);
 }
 

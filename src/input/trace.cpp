@@ -139,7 +139,7 @@ std::expected<Trace, JsonError> parse_trace(std::string_view text, std::string_v
   if (!parsed) return std::unexpected(std::move(parsed.error()));
   Trace trace;
   // The header before the events: a file of another version fails for that reason.
-  if (auto header = read_json_guarded_impl(file, [&] { read_header(JsonCursor(parsed->root), trace); }); !header)
+  if (auto header = run_json_checks(file, [&] { read_header(JsonCursor(parsed->root), trace); }); !header)
     return std::unexpected(std::move(header.error()));
   if (parsed->element_error) return std::unexpected(std::move(*parsed->element_error));
   trace.events = std::move(events);

@@ -773,7 +773,7 @@ std::expected<Document, std::string> parse_document(std::string_view text, std::
   json::sax_parse(text.begin(), text.end(), &reader, json::input_format_t::json, /*strict=*/true);
   if (reader.stopped) return refuse(*reader.stopped);
   if (reader.malformed) return refuse(*reader.malformed);
-  auto checked = read_json_guarded_impl(label, [&] {
+  auto checked = run_json_checks(label, [&] {
     const JsonCursor root(reader.root);
     check_header(root);
     if (reader.first_problem) throw *reader.first_problem;

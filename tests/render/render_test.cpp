@@ -353,8 +353,15 @@ TEST_F(RenderTest, PngRoundTripIsExactAndWritesAtomically) {
   EXPECT_EQ(img->pixels, px);
   for (const auto& e : std::filesystem::directory_iterator(path.parent_path()))
     EXPECT_EQ(e.path().string().find("bs_png_round_trip.png.tmp"), std::string::npos);
-  EXPECT_FALSE(write_png("/nonexistent-dir/x.png", 7, 5, px).has_value());
-  EXPECT_FALSE(write_png(path, 7, 6, px).has_value());
+  // Failures name the file (the writer is core/atomic_file.hpp's).
+  const auto missing = write_png("/nonexistent-dir/x.png", 7, 5, px);
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error(),
+            "cannot write /nonexistent-dir/x.png: cannot create a temporary file in /nonexistent-dir: No such file or "
+            "directory");
+  const auto wrong_size = write_png(path, 7, 6, px);
+  ASSERT_FALSE(wrong_size.has_value());
+  EXPECT_EQ(wrong_size.error().rfind("cannot write " + path.string() + ": pixel buffer holds", 0), 0u) << wrong_size.error();
   EXPECT_FALSE(load_png("/nonexistent-dir/x.png").has_value());
 }
 

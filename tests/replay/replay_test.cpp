@@ -190,7 +190,8 @@ TEST(Replay, EventIndexIsInTheMessage) {
                           R"({"t":0.2,"type":"pen","phase":"move","x":1e999,"y":0.5,"id":0}]})";
   const auto r = replay(trace, out_path("never.png"));
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.output.find("event 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("nan_at_2.json: events[2].x: the number 1e999 is too large for a double"), std::string::npos)
+      << r.output;
 }
 
 TEST(Replay, FramesAreWrittenOnTheSimulationClock) {

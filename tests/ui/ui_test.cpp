@@ -296,13 +296,13 @@ TEST_F(UiFiles, BadLayoutFilesAreRefusedWithTheFileAndReasonAndTheOldLayoutStays
   auto r1 = ui.load(broken, theme);
   ASSERT_FALSE(r1.has_value());
   EXPECT_NE(r1.error().find("broken.json"), std::string::npos) << r1.error();
-  EXPECT_NE(r1.error().find("not valid JSON"), std::string::npos) << r1.error();
+  EXPECT_NE(r1.error().find("malformed JSON at line 1"), std::string::npos) << r1.error();
 
   const std::string small = write("small.json", R"({"format":"bio-sketch-layout","version":1,
     "toolbox":{"button_mm":6,"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"}]}]},"timeline":{}})");
   auto r2 = ui.load(small, theme);
   ASSERT_FALSE(r2.has_value());
-  EXPECT_NE(r2.error().find("$.toolbox.button_mm"), std::string::npos) << r2.error();
+  EXPECT_NE(r2.error().find(": toolbox.button_mm: 6 is smaller than min_touch_mm (10)"), std::string::npos) << r2.error();
 
   const std::string unknown = write("unknown.json", R"({"format":"bio-sketch-layout","version":1,
     "toolbox":{"groups":[{"buttons":[{"action":"tool.teleport","icon":"ink"}]}]},"timeline":{}})");
@@ -321,13 +321,62 @@ TEST_F(UiFiles, BadLayoutFilesAreRefusedWithTheFileAndReasonAndTheOldLayoutStays
   const std::string bad_theme = write("theme.json", R"({"format":"bio-sketch-theme","version":1,"colors":{"panel":"red"}})");
   auto r4 = ui.load(std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/layout.json", bad_theme);
   ASSERT_FALSE(r4.has_value());
-  EXPECT_NE(r4.error().find("$.colors.panel"), std::string::npos) << r4.error();
+  EXPECT_NE(r4.error().find(": colors.panel: expected a colour"), std::string::npos) << r4.error();
 
   ASSERT_EQ(ui.buttons().size(), before.size());
   for (std::size_t i = 0; i < before.size(); ++i) {
     EXPECT_EQ(ui.buttons()[i].action, before[i].action);
     EXPECT_EQ(ui.buttons()[i].min, before[i].min);
   }
+}
+
+// Every refusal names the file and the place inside it, down to a button's member.
+std::string layout_refusal(const std::string& toolbox) {
+  const std::string text = R"({"format":"bio-sketch-layout","version":1,"toolbox":)" + toolbox + R"(,"timeline":{}})";
+  auto r = parse_layout(text, "ui/layout.json");
+  return r ? std::string("(accepted)") : r.error();
+}
+
+TEST(UiSpec, RefusalsNameThePlaceInsideAButton) {
+  const std::string two_groups_head =
+      R"({"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"}]},{"name":"b","buttons":[{"action":"tool.ink","icon":"ink"},)";
+  EXPECT_EQ(layout_refusal(two_groups_head + R"({"action":"camera.zoom","value":"-2","icon":"zoom"}]}]})"),
+            "ui/layout.json: toolbox.groups[1].buttons[1].value: camera.zoom: -2 must be > 0");
+  EXPECT_EQ(layout_refusal(two_groups_head + R"({"action":"tool.hammer","icon":"ink"}]}]})"),
+            "ui/layout.json: toolbox.groups[1].buttons[1].action: \"tool.hammer\" is not a known action (docs/actions.md)");
+  EXPECT_EQ(layout_refusal(two_groups_head + R"({"action":"tool.ink","icon":"ink","colour":"#fff"}]}]})"),
+            "ui/layout.json: toolbox.groups[1].buttons[1].colour: unknown field for a button");
+  EXPECT_EQ(layout_refusal(two_groups_head + R"({"action":"tool.ink","icon":7}]}]})"),
+            "ui/layout.json: toolbox.groups[1].buttons[1].icon: expected a string, got number 7");
+  EXPECT_EQ(layout_refusal(two_groups_head + R"({"action":"texture.color","value":"ink","icon":"swatch","swatch":"#12345"}]}]})"),
+            "ui/layout.json: toolbox.groups[1].buttons[1].swatch: expected a colour \"#rrggbb\" or \"#rrggbbaa\", got "
+            "string \"#12345\"");
+  EXPECT_EQ(layout_refusal(R"({"groups":[{"buttons":[]}]})"),
+            "ui/layout.json: toolbox.groups[0].buttons: expected an array of 1 to 64 elements, got an array of 0");
+  EXPECT_EQ(layout_refusal(R"({"columns":2.5,"groups":[]})"), "ui/layout.json: toolbox.columns: expected an integer, got number 2.5");
+  EXPECT_EQ(layout_refusal(R"({"gap_mm":-1,"groups":[]})"), "ui/layout.json: toolbox.gap_mm: -1 is outside [0,50]");
+  EXPECT_EQ(layout_refusal(R"({"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"}]}],"groups":[]})"),
+            "ui/layout.json: toolbox.groups: appears twice");
+
+  auto theme = parse_theme(R"({"format":"bio-sketch-theme","version":1,"colors":{},"line_mm":{"icon":40}})", "t.json");
+  ASSERT_FALSE(theme);
+  EXPECT_EQ(theme.error(), "t.json: line_mm.icon: 40 is outside [0.01,20]");
+  auto icons = parse_icons(R"({"format":"bio-sketch-icons","version":1,"icons":{"ink":[{"line":[[0,0],[0.5,2]]}]}})", "i.json");
+  ASSERT_FALSE(icons);
+  EXPECT_EQ(icons.error(), "i.json: icons.ink[0].line[1][1]: 2 is outside [-0.5,1.5]");
+  auto version = parse_icons(R"({"format":"bio-sketch-icons","version":2,"icons":{}})", "i.json");
+  ASSERT_FALSE(version);
+  EXPECT_EQ(version.error(), "i.json: version: version 2 is not supported (this build reads version 1)");
+}
+
+TEST_F(UiFiles, AnUnknownIconIsRefusedAtItsButton) {
+  Ui ui;
+  const std::string path = write("icon.json", R"({"format":"bio-sketch-layout","version":1,
+    "toolbox":{"groups":[{"buttons":[{"action":"tool.ink","icon":"ink"},{"action":"tool.brush","icon":"quill"}]}]},
+    "timeline":{}})");
+  auto r = ui.load(path, std::string(BIOSKETCH_SOURCE_ROOT) + "/ui/theme.json");
+  ASSERT_FALSE(r.has_value());
+  EXPECT_EQ(r.error(), path + ": toolbox.groups[0].buttons[1].icon: \"quill\" is not a known icon (ui/icons.json)");
 }
 
 TEST_F(UiFiles, ALoadedLayoutReplacesTheButtons) {
