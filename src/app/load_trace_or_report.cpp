@@ -7,7 +7,7 @@ namespace bs::app {
 std::optional<Trace> load_trace_or_report(const std::string& path) {
   auto t = load_trace(path);
   if (!t) {
-    // The message names the file, the event index and the reason.
+    // The message names the file, the place (events[3].x) and the reason.
     std::fprintf(stderr, "biosketch: bad trace: %s\n", t.error().message().c_str());
     return std::nullopt;
   }

@@ -5,20 +5,21 @@
 //
 //   bad.json: events[3].x: 1.7 is outside [0,1]
 //   scene.json: shapes[0].parts[2].region.stamps[5].radius: -1 is not positive
-//   ui/layout.json: toolbox.groups[1].buttons[2].action: "tool.hammer" is not a known action
+//   layout.json: toolbox.groups[1].buttons[2].action: "tool.x" is not a known action (docs/actions.md)
 //
 // JsonCursor is a view of one value of an nlohmann::json tree that knows its place; its
 // getters check what a format expects (required and optional members, finite numbers
 // in ranges, floats, integers, strings, names from a list, arrays with length caps,
 // unknown members) and throw JsonError at the place of the value at fault. A format's
-// reader runs its checks inside read_json_guarded (or catches JsonError itself) and
-// gets the first problem as a value.
+// reader runs its checks inside read_json_guarded / run_json_checks (or catches
+// JsonError itself) and gets the first problem as a value.
 //
 // parse_json_object parses a whole document and refuses what a tree cannot show: members
 // given twice (nlohmann would keep the last), nesting past kMaxJsonDepth, numbers beyond
 // a double (with their place). It can stream one top-level array: each element is handed
 // to a callback as a small tree of its own and then dropped, so a large trace costs its
-// events, not a JSON tree of them.
+// events, not a JSON tree of them. (The scene file streams arrays at every depth with a
+// SAX reader of its own, io/scene_file.cpp, and reads each small item through the cursor.)
 //
 // Place syntax: members joined by ".", array elements as "[i]"; the top level is the
 // empty place (the message is then "file: reason").
@@ -43,7 +44,7 @@ namespace bs {
 inline constexpr std::size_t kMaxJsonDepth = 64;
 
 // JsonError (core/json_error.hpp) is thrown by JsonCursor's getters and by a format's
-// own checks; it is also the error value of parse_json_object and read_json_guarded.
+// own checks; it is also the error value of parse_json_object and run_json_checks.
 
 // "a" + "b" -> "a.b", "a" + "[3]" -> "a[3]", "" + "b" -> "b", "a" + "" -> "a".
 std::string join_json_place(std::string_view base, std::string_view rel);
