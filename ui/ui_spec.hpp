@@ -95,9 +95,12 @@ struct IconPolyline {
 };
 using IconSet = std::map<std::string, std::vector<IconPolyline>, std::less<>>;
 
-// `origin` names the file in messages ("ui/layout.json"). Errors read
-// "<origin>: <json path>: <reason>". A layout's buttons are checked against `actions`, and
-// its tools group is made from `tools`.
+// `origin` names the file in messages ("ui/layout.json"). Reading is strict (unknown
+// fields, wrong types and values out of range are refused; theme colour and line names
+// and icon names are open) and goes through core/json_reader.hpp, so errors read
+// "<origin>: <place>: <reason>", e.g.
+// "ui/layout.json: toolbox.groups[1].buttons[2].action: "tool.x" is not a known action".
+// A layout's buttons are checked against `actions`, and its tools group is made from `tools`.
 std::expected<LayoutSpec, std::string> parse_layout(std::string_view json_text, std::string_view origin,
                                                     const ToolTable& tools, const ActionRegistry& actions);
 std::expected<ThemeSpec, std::string> parse_theme(std::string_view json_text, std::string_view origin);

@@ -8,7 +8,7 @@
 #include "app/load_trace_or_report.hpp"
 #include "core/log.hpp"
 #include "core/sim_clock.hpp"
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/png_io.hpp"
@@ -20,7 +20,7 @@ namespace {
 bool save_frame(OffscreenTarget& target, glm::ivec2 size, const std::filesystem::path& path) {
   const auto rgba = target.read_rgba();
   if (auto r = write_png(path, size.x, size.y, rgba); !r) {
-    log::error("cannot write " + path.string() + ": " + r.error());
+    log::error(r.error());  // names the file
     return false;
   }
   return true;

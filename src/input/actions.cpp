@@ -5,7 +5,7 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "input/number_text.hpp"
+#include "core/number_text.hpp"
 
 namespace bs {
 

@@ -19,7 +19,7 @@
 //          number       one finite decimal number >= number_min (> when min_exclusive)
 //          number_pair  two finite decimal numbers separated by a space: "dx dy"
 //          color        one of `choices` (a palette name) or three numbers in [0, 1]: "r g b"
-// Canonical spelling of numbers is the shortest round-trip form (input/number_text.hpp),
+// Canonical spelling of numbers is the shortest round-trip form (core/number_text.hpp),
 // which is what validate_action_value returns, so a value survives a trace round trip.
 // parse_action_value gives the same value typed (ActionValue): the registry parses a value
 // once, and what acts on it never parses the text again.
