@@ -69,8 +69,8 @@ std::vector<Shape> case_study_shapes() { return case_study_document().shapes; }
 // cells exist (the modelling steps made them), the fill runs to completion.
 struct FillInput {
   Document doc;
-  GeometryService geometry;
-  JobPool pool{1};
+  JobPool pool{JobPool::default_threads()};  // as the editor's
+  GeometryService geometry{pool};
 };
 
 std::size_t fill_once(FillInput& in) {
@@ -91,11 +91,10 @@ Shape first_of(const std::vector<Shape>& shapes, ShapeCategory c) {
 }
 
 // Region -> skeleton -> SCALIS field -> mesh for one shape, through a fresh geometry
-// service (so nothing is reused from an earlier run), as the app does after a commit.
-void create_shape(const Shape& shape) {
-  GeometryServiceSettings settings;
-  settings.polygonizer_threads = 2;
-  GeometryService service(settings);
+// service (so nothing is reused from an earlier run), as the app does after a commit: on a
+// pool like the editor's, started once (the app's lives as long as the app).
+void create_shape(JobPool& pool, const Shape& shape) {
+  GeometryService service(pool);
   service.sync({shape});
   service.wait_idle();
   service.collect();
@@ -114,12 +113,14 @@ void register_core_steps(Registry& registry) {
                 "skeletons, SCALIS field, mesh",
                 [] {
                   auto vessel = std::make_shared<Shape>(first_of(case_study_shapes(), ShapeCategory::vessel));
-                  return std::function<void()>([vessel] { create_shape(*vessel); });
+                  auto pool = std::make_shared<JobPool>(JobPool::default_threads());
+                  return std::function<void()>([vessel, pool] { create_shape(*pool, *vessel); });
                 }});
   registry.add({"cell creation (per cell)", "one red blood cell of the case study: skeleton, field, mesh",
                 [] {
                   auto cell = std::make_shared<Shape>(first_of(case_study_shapes(), ShapeCategory::red_cell));
-                  return std::function<void()>([cell] { create_shape(*cell); });
+                  auto pool = std::make_shared<JobPool>(JobPool::default_threads());
+                  return std::function<void()>([cell, pool] { create_shape(*pool, *cell); });
                 },
                 21});
   registry.add({"3D field of fibres",

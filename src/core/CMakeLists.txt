@@ -1,6 +1,7 @@
 add_library(bs_core
   log.cpp
   job_pool.cpp
+  parallel_for.cpp
   paths.cpp
   read_file.cpp
 )

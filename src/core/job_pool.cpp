@@ -2,15 +2,15 @@
 
 #include "core/log.hpp"
 
+#include <algorithm>
 #include <exception>
 
 namespace bs {
 
+unsigned JobPool::default_threads() { return std::max(2u, std::thread::hardware_concurrency()); }
+
 JobPool::JobPool(unsigned threads) {
-  if (threads == 0) {
-    const unsigned hw = std::thread::hardware_concurrency();
-    threads = hw > 1 ? hw - 1 : 1;
-  }
+  if (threads == 0) threads = default_threads();
   for (unsigned i = 0; i < threads; ++i) m_threads.emplace_back([this] { worker(); });
 }
 
@@ -23,10 +23,17 @@ JobPool::~JobPool() {
   for (auto& t : m_threads) t.join();
 }
 
-void JobPool::submit(std::function<void()> job) {
+void JobPool::submit(std::function<void()> job) { push(std::move(job), false); }
+
+void JobPool::submit_ahead(std::function<void()> job) { push(std::move(job), true); }
+
+void JobPool::push(std::function<void()> job, bool ahead) {
   {
     std::lock_guard lock(m_mutex);
-    m_queue.push_back(std::move(job));
+    if (ahead)
+      m_queue.push_front(std::move(job));
+    else
+      m_queue.push_back(std::move(job));
   }
   m_wake.notify_one();
 }

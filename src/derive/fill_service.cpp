@@ -2,18 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
 #include <limits>
-#include <mutex>
 #include <optional>
 #include <set>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/job_pool.hpp"
 #include "core/log.hpp"
 #include "implicit/field.hpp"
 #include "implicit/scalis_kernel.hpp"
@@ -23,26 +19,6 @@
 #include "synth/container_distribution.hpp"
 
 namespace bs {
-
-// Per fill, shared between the service and that fill's jobs.
-struct FillService::Slot {
-  std::mutex run;  // one job of this fill at a time
-  std::mutex mutex;
-  std::uint64_t generation = 0;         // guarded by mutex: the job whose clones are wanted
-  std::vector<CloneInstance> pending;   // guarded by mutex: placed, not yet collected
-  bool finished = false;                // guarded by mutex: job `generation` has returned
-  std::string note;                     // guarded by mutex: the job's notes
-  std::atomic<float> progress{1.0f};
-  std::atomic<std::uint64_t> finished_generation{0};  // latest job that ended, any outcome
-};
-
-struct FillService::Counter {
-  mutable std::mutex mutex;
-  std::condition_variable idle;
-  std::size_t outstanding = 0;
-  std::atomic<std::uint64_t> started{0};
-  std::uint64_t next_generation = 1;  // service-wide, so a slot never sees one twice
-};
 
 namespace {
 
@@ -349,12 +325,9 @@ private:
 
 }  // namespace
 
-FillService::FillService(JobPool& pool) : m_pool(&pool), m_counter(std::make_shared<Counter>()) {}
+FillService::FillService(JobPool& pool) : m_jobs(pool) {}
 
-FillService::~FillService() {
-  for (auto& [id, e] : m_entries) e.job.cancel();
-  wait_idle();
-}
+FillService::~FillService() = default;
 
 void FillService::sync(const std::vector<ContainerFill>& fills, const std::vector<Shape>& shapes,
                        const GeometryService& geometry, const ImportedMeshes& imported) {
@@ -387,28 +360,17 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       next.push_back(std::move(*old));
       continue;
     }
-    // New input: supersede whatever ran for the old one.
+    // New input: whatever ran for the old one is superseded, below, by the new job
+    // (m_jobs.submit) or dropped when there is nothing to run.
     e.key = std::move(key);
-    e.job.cancel();
-    if (!e.slot) e.slot = std::make_shared<Slot>();
     FillGeometry g;
     g.id = fill.id;
     g.revision = fill.revision;
-    const std::uint64_t gen = m_counter->next_generation++;
-    e.generation = gen;
-    {
-      std::lock_guard lock(e.slot->mutex);
-      e.slot->generation = gen;
-      e.slot->pending.clear();
-      e.slot->finished = false;
-      e.slot->note.clear();
-    }
-    e.slot->progress.store(1.0f);
 
     auto give_up = [&](std::string why) {
+      m_jobs.drop(fill.id);
       g.done = true;
       g.note += why;
-      e.slot->finished_generation.store(gen);
       next.push_back(std::move(g));
     };
     auto cit = by_id.find(fill.container);
@@ -506,29 +468,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         }
       }
     }
-    e.job = JobControl::make();
-    e.slot->progress.store(0.0f);
-    {
-      std::lock_guard lock(m_counter->mutex);
-      ++m_counter->outstanding;
-    }
-    auto job = [slot = e.slot, counter = m_counter, token = e.job, gen, input]() {
-      struct Done {
-        Counter& c;
-        Slot& s;
-        std::uint64_t gen;
-        ~Done() {
-          std::uint64_t prev = s.finished_generation.load();
-          while (prev < gen && !s.finished_generation.compare_exchange_weak(prev, gen)) {
-          }
-          std::lock_guard lock(c.mutex);
-          if (--c.outstanding == 0) c.idle.notify_all();
-        }
-      } done{*counter, *slot, gen};
-      if (token.cancelled()) return;
-      std::lock_guard run(slot->run);
-      if (token.cancelled()) return;
-      counter->started.fetch_add(1);
+    auto job = [input](JobRun<FillResult>& job_run) {
       const synth::FieldView view = make_view(input->field, input->frame);
       const std::vector<glm::vec3> dirs = sphere_directions();
       std::size_t poked_out = 0, overlapping = 0;
@@ -544,8 +484,8 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       st.seed = input->seed;
       st.plane_z = 0.0f;
       st.grid_resolution = grid_resolution_for(view, input->elements);
-      st.job = token;
-      st.job.progress = [s = slot.get(), runs](float f) { s->progress.store(f / runs); };
+      st.job = job_run.control();
+      st.job.progress = [&job_run, runs](float f) { job_run.control().report(f / runs); };
       st.on_clone = [&](const synth::ContainerClone& c) {
         if (c.from_exemplar) return;  // the person's own sub-shape, drawn as itself
         if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
@@ -561,14 +501,10 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         const glm::mat4 from = glm::translate(glm::mat4(1.0f), -input->frame.to_world(el.centre));
         ci.model = to * frame_rotation(input->frame, c.orientation - el.orientation) * from;
         if (several) placed.add(input->frame.to_world(c.position), c.radius);
-        std::lock_guard lock(slot->mutex);
-        if (slot->generation == gen) slot->pending.push_back(ci);
+        job_run.publish([&](FillResult& r) { r.pending.push_back(ci); });
       };
       auto result = synth::distribute_in_container(view, input->elements, st);
-      if (!result) {
-        slot->progress.store(1.0f);
-        return;  // cancelled: a newer job owns the slot
-      }
+      if (!result) return;  // cancelled: a newer job owns the slot
       std::string note = result->note;
       // Further skeleton planes, in part order (see the header, "Several planes").
       for (std::size_t r = 0; r < input->later.size(); ++r) {
@@ -579,8 +515,8 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         ls.seed = run.seed;
         ls.plane_z = 0.0f;
         ls.grid_resolution = grid_resolution_for(lview, input->elements);
-        ls.job = token;
-        ls.job.progress = [s = slot.get(), runs, r](float f) { s->progress.store((float(r + 1) + f) / runs); };
+        ls.job = job_run.control();
+        ls.job.progress = [&job_run, runs, r](float f) { job_run.control().report((float(r + 1) + f) / runs); };
         // The first plane's analysis, as it is: the exemplar's iso-line clusters (values,
         // spacing, angles to the iso-line, depths about their plane) walked on this
         // plane's iso-lines of the same field.
@@ -606,29 +542,24 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
           const glm::mat4 to = glm::translate(glm::mat4(1.0f), w);
           const glm::mat4 from = glm::translate(glm::mat4(1.0f), -input->frame.to_world(el.centre));
           ci.model = to * frames_rotation(input->frame, run.frame, c.orientation - el.orientation) * from;
-          std::lock_guard lock(slot->mutex);
-          if (slot->generation == gen) slot->pending.push_back(ci);
+          job_run.publish([&](FillResult& fr) { fr.pending.push_back(ci); });
         };
         auto lres = synth::distribute_in_container(lview, input->elements, ls);
-        if (!lres) {
-          slot->progress.store(1.0f);
-          return;
-        }
+        if (!lres) return;
         note += "plane of part " + std::to_string(run.part) + ": " + std::to_string(placed_here) + " clone(s). ";
         if (!lres->note.empty()) note += "plane of part " + std::to_string(run.part) + ": " + lres->note;
       }
-      slot->progress.store(1.0f);
-      std::lock_guard lock(slot->mutex);
-      if (slot->generation != gen) return;
-      slot->finished = true;
-      slot->note = note;
       if (poked_out)
-        slot->note += std::to_string(poked_out) + " clone(s) whose sphere left the container at a diagonal dropped. ";
+        note += std::to_string(poked_out) + " clone(s) whose sphere left the container at a diagonal dropped. ";
       if (overlapping)
-        slot->note += std::to_string(overlapping) + " clone(s) of a later plane overlapping one already placed dropped. ";
+        note += std::to_string(overlapping) + " clone(s) of a later plane overlapping one already placed dropped. ";
+      job_run.publish([&](FillResult& fr) {
+        fr.finished = true;
+        fr.note = std::move(note);
+      });
     };
     next.push_back(std::move(g));
-    m_pool->submit(std::move(job));
+    m_jobs.submit(fill.id, std::move(job));  // supersedes the fill's previous job
   }
   // Fills no longer listed.
   for (auto it = m_entries.begin(); it != m_entries.end();) {
@@ -636,7 +567,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       ++it;
       continue;
     }
-    it->second.job.cancel();
+    m_jobs.drop(it->first);
     it = m_entries.erase(it);
   }
   m_fills = std::move(next);
@@ -645,49 +576,32 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
 bool FillService::collect() {
   bool changed = false;
   for (FillGeometry& g : m_fills) {
-    auto it = m_entries.find(g.id);
-    if (it == m_entries.end() || g.done) continue;
-    Slot& s = *it->second.slot;
-    std::lock_guard lock(s.mutex);
-    if (s.generation != it->second.generation) continue;
-    if (!s.pending.empty()) {
-      if (g.clones.empty())
-        g.clones = std::move(s.pending);
-      else
-        g.clones.insert(g.clones.end(), s.pending.begin(), s.pending.end());
-      s.pending.clear();
-      changed = true;
-    }
-    if (s.finished) {
-      g.done = true;
-      g.note += s.note;
-      changed = true;
-    }
+    if (g.done) continue;
+    m_jobs.take(g.id, [&](FillResult& r) {
+      if (!r.pending.empty()) {
+        if (g.clones.empty())
+          g.clones = std::move(r.pending);
+        else
+          g.clones.insert(g.clones.end(), r.pending.begin(), r.pending.end());
+        r.pending.clear();
+        changed = true;
+      }
+      if (r.finished) {
+        g.done = true;
+        g.note += r.note;
+        changed = true;
+      }
+    });
   }
   return changed;
 }
 
-void FillService::wait_idle() {
-  std::unique_lock lock(m_counter->mutex);
-  m_counter->idle.wait(lock, [this] { return m_counter->outstanding == 0; });
-}
+void FillService::wait_idle() { m_jobs.wait_idle(); }
 
-bool FillService::busy() const {
-  std::lock_guard lock(m_counter->mutex);
-  return m_counter->outstanding > 0;
-}
+bool FillService::busy() const { return m_jobs.busy(); }
 
-float FillService::progress() const {
-  float sum = 0.0f;
-  std::size_t n = 0;
-  for (const auto& [id, e] : m_entries) {
-    if (e.generation == 0 || e.slot->finished_generation.load() >= e.generation) continue;
-    sum += std::clamp(e.slot->progress.load(), 0.0f, 1.0f);
-    ++n;
-  }
-  return n == 0 ? 1.0f : sum / float(n);
-}
+float FillService::progress() const { return m_jobs.progress(); }
 
-std::uint64_t FillService::jobs_started() const { return m_counter->started.load(); }
+std::uint64_t FillService::jobs_started() const { return m_jobs.jobs_run(); }
 
 }  // namespace bs

@@ -1,8 +1,9 @@
 #pragma once
 // Keeps the clones of the document's container fillings (model/container_fill.hpp) in step
 // with their input, like GeometryService does for meshes: for each fill whose input
-// changed, a distribution job (synth::distribute_in_container, paper 4.2) runs on a
-// JobPool, and the job it supersedes is cancelled.
+// changed, a distribution job (synth::distribute_in_container, paper 4.2) runs on the
+// shared JobPool (one slot per fill, core/job_slots.hpp), and the job it supersedes is
+// cancelled.
 //
 // Input of a fill (any change, backwards too, restarts it): the fill's revision, seed,
 // container id and element list, and the revision of the container and of every element
@@ -82,11 +83,12 @@
 // element's centre to the origin. So the element's own mesh (world coordinates) drawn with
 // `model` is the clone.
 //
-// Streaming and determinism. The job appends clones, in placement order, to a buffer of
-// its fill (mutex-protected, tagged with the job's generation so that a superseded job's
-// clones never land); collect() (UI thread) moves them into FillGeometry::clones, so the
-// first clones show at once. One job per fill at a time (a per-fill run lock), single-
-// threaded inside: the same document gives the same clones bit for bit on any pool.
+// Streaming and determinism. The job publishes clones, in placement order, into its fill's
+// slot (JobRun::publish: refused once a newer job has superseded it, so a superseded
+// job's clones never land); collect() (UI thread) moves them into FillGeometry::clones, so
+// the first clones show at once. One job per fill at a time (JobSlots runs a key's jobs
+// one after another), single-threaded inside: the same document gives the same clones bit
+// for bit on any pool.
 // wait_idle() then collect() gives the complete result (the headless replay does that).
 // On an input change the fill's clones are cleared at sync() and refill from the new job.
 //
@@ -100,14 +102,13 @@
 #include <string>
 #include <vector>
 
-#include "core/job_control.hpp"
+#include "core/job_slots.hpp"
 #include "model/container_fill.hpp"
 #include "model/shape.hpp"
 
 namespace bs {
 
 class GeometryService;
-class JobPool;
 struct TriMesh;
 
 struct FillGeometry {
@@ -146,19 +147,19 @@ public:
   std::uint64_t jobs_started() const;
 
 private:
-  struct Slot;     // per fill, shared with its jobs
-  struct Counter;  // outstanding jobs of this service
+  // What a fill's latest job has handed over and collect() not yet taken (JobSlots' result).
+  struct FillResult {
+    std::vector<CloneInstance> pending;  // placed, not yet collected
+    bool finished = false;               // the job has returned with all its clones
+    std::string note;                    // the job's notes, with `finished`
+  };
   struct Entry {
     std::vector<std::uint64_t> key;  // the input signature (see above)
-    std::shared_ptr<Slot> slot;
-    JobControl job;
-    std::uint64_t generation = 0;  // of the latest started job (0: none)
   };
 
-  JobPool* m_pool;
-  std::shared_ptr<Counter> m_counter;
   std::map<std::uint32_t, Entry> m_entries;
   std::vector<FillGeometry> m_fills;
+  JobSlots<FillResult> m_jobs;  // keyed by fill id; last, so its jobs end before the rest goes
 };
 
 }  // namespace bs

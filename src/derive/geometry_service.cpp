@@ -1,7 +1,6 @@
 #include "derive/geometry_service.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 
 #include "core/log.hpp"
@@ -9,37 +8,15 @@
 
 namespace bs {
 
-// Per shape, shared between the service and that shape's jobs. `run` serialises the jobs
-// of one shape (the IncrementalPolygonizer is stateful); `log_mutex` guards the dirty log
-// only briefly, so sync() never waits for a running job.
+// Per shape, shared between the service and that shape's jobs. JobSlots runs the jobs of
+// one shape one after another, so `poly`, `poly_cell` and `cached_generation` need no lock;
+// `log_mutex` guards the dirty log only briefly, so sync() never waits for a running job.
 struct GeometryService::Mesher {
-  std::mutex run;
-  std::unique_ptr<IncrementalPolygonizer> poly;  // guarded by run
-  float poly_cell = 0.0f;                         // guarded by run
-  std::uint64_t cached_generation = 0;            // guarded by run: what poly's cache reflects
+  std::unique_ptr<IncrementalPolygonizer> poly;
+  float poly_cell = 0.0f;
+  std::uint64_t cached_generation = 0;  // the job generation poly's cache reflects
   std::mutex log_mutex;
   std::vector<std::pair<std::uint64_t, std::vector<AABB>>> dirty_log;  // guarded by log_mutex
-  // The polygonizer's own JobControl (fixed at its construction): the service raises
-  // `flag` to stop whatever job of this shape is running; a job clears it when it starts.
-  std::shared_ptr<std::atomic<bool>> flag = std::make_shared<std::atomic<bool>>(false);
-  std::shared_ptr<std::atomic<float>> progress = std::make_shared<std::atomic<float>>(1.0f);
-  unsigned threads = 1;
-};
-
-struct GeometryService::Result {
-  std::mutex mutex;
-  std::uint64_t generation = 0;  // of `mesh`
-  bool ready = false;
-  TriMesh mesh;
-  std::size_t meshed_blocks = 0;
-  std::atomic<std::uint64_t> finished_generation{0};  // latest job that ended, any outcome
-};
-
-struct GeometryService::Counter {
-  std::mutex mutex;
-  std::condition_variable idle;
-  std::size_t outstanding = 0;
-  std::atomic<std::uint64_t> meshed{0};
 };
 
 namespace {
@@ -66,21 +43,9 @@ float target_cell(const Field& f, const GeometryServiceSettings& s) {
 }  // namespace
 
 GeometryService::GeometryService(JobPool& pool, GeometryServiceSettings settings)
-    : m_pool(&pool), m_settings(settings), m_counter(std::make_shared<Counter>()) {}
+    : m_pool(pool), m_settings(settings), m_jobs(pool) {}
 
-GeometryService::GeometryService(GeometryServiceSettings settings)
-    : m_owned_pool(std::make_unique<JobPool>(std::max(1u, settings.pool_threads))),
-      m_pool(m_owned_pool.get()),
-      m_settings(settings),
-      m_counter(std::make_shared<Counter>()) {}
-
-GeometryService::~GeometryService() {
-  for (auto& [id, e] : m_entries) {
-    e.job.cancel();
-    e.mesher->flag->store(true);
-  }
-  wait_idle();
-}
+GeometryService::~GeometryService() = default;
 
 void GeometryService::sync(const std::vector<Shape>& shapes) {
   m_last_rebuilt.clear();
@@ -94,8 +59,7 @@ void GeometryService::sync(const std::vector<Shape>& shapes) {
       ++it;
       continue;
     }
-    it->second.job.cancel();
-    it->second.mesher->flag->store(true);
+    m_jobs.drop(it->first);
     it = m_entries.erase(it);
   }
   for (const auto& [id, shape] : wanted) {
@@ -105,8 +69,6 @@ void GeometryService::sync(const std::vector<Shape>& shapes) {
     if (is_new) {
       it = m_entries.emplace(id, Entry{}).first;
       it->second.mesher = std::make_shared<Mesher>();
-      it->second.mesher->threads = std::max(1u, m_settings.polygonizer_threads);
-      it->second.result = std::make_shared<Result>();
     }
     Entry& e = it->second;
     const bool geometry_changed = is_new || !same_parts(e.input.parts, shape->parts);
@@ -115,7 +77,7 @@ void GeometryService::sync(const std::vector<Shape>& shapes) {
       continue;
     }
     // Synchronous, never cancelled: the next placement needs this field now.
-    auto built = build_shape_field(*shape, JobControl{}, e.field.get());
+    auto built = build_shape_field(*shape, JobControl{}, e.field.get(), &m_pool);
     if (!built) continue;  // cannot happen without a cancel flag
     auto field = std::make_shared<const ShapeField>(std::move(*built));
     std::vector<AABB> dirty;
@@ -133,52 +95,23 @@ void GeometryService::sync(const std::vector<Shape>& shapes) {
     e.input = *shape;
     e.field = std::move(field);
     m_last_rebuilt.push_back(id);
-    submit(e, std::move(dirty));
+    submit(id, e, std::move(dirty));
   }
 }
 
-void GeometryService::submit(Entry& e, std::vector<AABB> dirty) {
-  // Supersede the previous job of this shape.
-  e.job.cancel();
-  e.mesher->flag->store(true);
-  e.job = JobControl::make();
-  const std::uint64_t gen = ++e.generation;
+void GeometryService::submit(std::uint32_t id, Entry& e, std::vector<AABB> dirty) {
   {
     std::lock_guard lock(e.mesher->log_mutex);
-    e.mesher->dirty_log.emplace_back(gen, std::move(dirty));
+    e.mesher->dirty_log.emplace_back(m_jobs.next_generation(id), std::move(dirty));
   }
-  e.mesher->progress->store(0.0f);
-  {
-    std::lock_guard lock(m_counter->mutex);
-    ++m_counter->outstanding;
-  }
-  auto job = [mesher = e.mesher, result = e.result, counter = m_counter, field = e.field, token = e.job,
-              gen, cell = e.cell_size]() {
-    struct Done {
-      Counter& c;
-      Result& r;
-      std::uint64_t gen;
-      ~Done() {
-        std::uint64_t prev = r.finished_generation.load();
-        while (prev < gen && !r.finished_generation.compare_exchange_weak(prev, gen)) {
-        }
-        std::lock_guard lock(c.mutex);
-        if (--c.outstanding == 0) c.idle.notify_all();
-      }
-    } done{*counter, *result, gen};
-    if (token.cancelled()) return;
-    std::lock_guard run(mesher->run);
-    if (token.cancelled() || gen <= mesher->cached_generation) return;
-    // Clear the shared stop flag, then look at our own token again: a cancel between the
-    // two is seen either here or by the polygonizer through the flag (set after the token).
-    mesher->flag->store(false);
-    if (token.cancelled()) return;
+  // Supersedes the previous job of this shape.
+  m_jobs.submit(id, [mesher = e.mesher, field = e.field, cell = e.cell_size, pool = &m_pool](JobRun<MeshResult>& run) {
+    const std::uint64_t gen = run.generation();
     if (!mesher->poly || mesher->poly_cell != cell) {
       PolygonizeSettings ps;
       ps.cell_size = cell;
-      ps.threads = mesher->threads;
-      ps.job.cancel_flag = mesher->flag;
-      ps.job.progress = [p = mesher->progress](float f) { p->store(f); };
+      ps.pool = pool;
+      ps.job = run.control();  // the shape's, for every later job too
       mesher->poly = std::make_unique<IncrementalPolygonizer>(std::move(ps));
       mesher->poly_cell = cell;
     }
@@ -188,9 +121,7 @@ void GeometryService::submit(Entry& e, std::vector<AABB> dirty) {
       for (const auto& [g, b] : mesher->dirty_log)
         if (g > mesher->cached_generation && g <= gen) boxes.insert(boxes.end(), b.begin(), b.end());
     }
-    counter->meshed.fetch_add(1);
     auto mesh = mesher->poly->update(field->field, boxes);
-    mesher->progress->store(1.0f);
     // Cancelled: the polygonizer's cache is still consistent, but whether it got past its
     // first check is unknown, so keep the log: re-dirtying more than needed is harmless.
     if (!mesh) return;
@@ -199,37 +130,31 @@ void GeometryService::submit(Entry& e, std::vector<AABB> dirty) {
       std::lock_guard lock(mesher->log_mutex);
       std::erase_if(mesher->dirty_log, [gen](const auto& entry) { return entry.first <= gen; });
     }
-    std::lock_guard lock(result->mutex);
-    if (gen > result->generation || !result->ready) {
-      result->generation = gen;
-      result->mesh = std::move(*mesh);
-      result->meshed_blocks = mesher->poly->last_meshed_blocks();
-      result->ready = true;
-    }
-  };
-  m_pool->submit(std::move(job));
+    run.publish([&](MeshResult& r) {
+      r.mesh = std::move(*mesh);
+      r.meshed_blocks = mesher->poly->last_meshed_blocks();
+      r.ready = true;
+    });
+  });
 }
 
 bool GeometryService::collect() {
   bool changed = false;
   for (auto& [id, e] : m_entries) {
-    std::lock_guard lock(e.result->mutex);
-    if (!e.result->ready) continue;
-    e.result->ready = false;
-    if (e.result->generation != e.generation) continue;  // superseded
-    e.mesh = std::move(e.result->mesh);
-    e.result->mesh = TriMesh{};
-    e.last_meshed_blocks = e.result->meshed_blocks;
-    e.mesh_revision = m_next_mesh_revision++;
-    changed = true;
+    m_jobs.take(id, [&](MeshResult& r) {
+      if (!r.ready) return;
+      r.ready = false;
+      e.mesh = std::move(r.mesh);
+      r.mesh = TriMesh{};
+      e.last_meshed_blocks = r.meshed_blocks;
+      e.mesh_revision = m_next_mesh_revision++;
+      changed = true;
+    });
   }
   return changed;
 }
 
-void GeometryService::wait_idle() {
-  std::unique_lock lock(m_counter->mutex);
-  m_counter->idle.wait(lock, [this] { return m_counter->outstanding == 0; });
-}
+void GeometryService::wait_idle() { m_jobs.wait_idle(); }
 
 const Field* GeometryService::field(std::uint32_t id) const {
   auto it = m_entries.find(id);
@@ -267,22 +192,10 @@ std::vector<std::uint32_t> GeometryService::ids() const {
   return out;
 }
 
-float GeometryService::progress() const {
-  float sum = 0.0f;
-  std::size_t n = 0;
-  for (const auto& [id, e] : m_entries) {
-    if (e.result->finished_generation.load() >= e.generation) continue;
-    sum += std::clamp(e.mesher->progress->load(), 0.0f, 1.0f);
-    ++n;
-  }
-  return n == 0 ? 1.0f : sum / float(n);
-}
+float GeometryService::progress() const { return m_jobs.progress(); }
 
-std::uint64_t GeometryService::jobs_meshed() const { return m_counter->meshed.load(); }
+std::uint64_t GeometryService::jobs_meshed() const { return m_jobs.jobs_run(); }
 
-bool GeometryService::busy() const {
-  std::lock_guard lock(m_counter->mutex);
-  return m_counter->outstanding > 0;
-}
+bool GeometryService::busy() const { return m_jobs.busy(); }
 
 }  // namespace bs

@@ -1,8 +1,9 @@
 #pragma once
 // Keeps the derived geometry of the document's shapes in step with their input: a Field
 // per shape (synchronous, so that placing the next region can ray cast against it on the
-// same step, deterministically) and a mesh per shape (polygonised off the UI thread on a
-// bs::JobPool, cancelled when a newer edit of the same shape supersedes it).
+// same step, deterministically) and a mesh per shape (polygonised off the UI thread, one
+// job per shape on the shared bs::JobPool through core/job_slots.hpp, cancelled when a
+// newer edit of the same shape supersedes it).
 //
 // sync(shapes): for each shape whose (id, revision) differs from what the service holds
 // (any change, backwards too: undo restores older revisions):
@@ -39,15 +40,18 @@
 // Threading: sync, collect, the accessors and the destructor are for one (UI) thread.
 // Pointers returned by field()/mesh()/shape_field() stay valid until the next sync() or
 // collect() respectively. The destructor cancels outstanding jobs and waits for them.
-#include <condition_variable>
+// The pool is also the one parallel_for (core/parallel_for.hpp) splits work on: sync's
+// skeletons (build_shape_field) and a meshing job's blocks (PolygonizeSettings::pool).
+// Each writes its results by index, so fields and meshes are the same, bit for bit, on a
+// pool of any size.
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
 
-#include "core/job_control.hpp"
 #include "core/job_pool.hpp"
+#include "core/job_slots.hpp"
 #include "implicit/field.hpp"
 #include "mesh/tri_mesh.hpp"
 #include "model/shape.hpp"
@@ -58,17 +62,13 @@ namespace bs {
 struct GeometryServiceSettings {
   float cells_per_min_radius = kCellsPerRadius;  // per reference radius, see shape_cell_size
   float max_cells_along_shape = 256.0f;
-  unsigned polygonizer_threads = 1;     // threads inside one meshing job
-  unsigned pool_threads = 1;            // only when the service owns its pool
 };
 
 class GeometryService {
 public:
-  // Uses `pool`, which must outlive the service.
+  // Runs its jobs on `pool`, which must outlive the service.
   explicit GeometryService(JobPool& pool, GeometryServiceSettings settings = {});
-  // Owns a pool of settings.pool_threads workers.
-  explicit GeometryService(GeometryServiceSettings settings = {});
-  ~GeometryService();
+  ~GeometryService();  // cancels and waits
   GeometryService(const GeometryService&) = delete;
   GeometryService& operator=(const GeometryService&) = delete;
 
@@ -97,31 +97,31 @@ public:
   const std::vector<std::uint32_t>& last_rebuilt() const { return m_last_rebuilt; }
 
 private:
-  struct Mesher;    // per shape, shared with its jobs
-  struct Result;    // finished mesh slot, shared with its jobs
-  struct Counter;   // outstanding jobs of this service
+  struct Mesher;  // per shape, shared with its jobs
+  // What a shape's latest meshing job hands over (JobSlots' result).
+  struct MeshResult {
+    bool ready = false;
+    TriMesh mesh;
+    std::size_t meshed_blocks = 0;
+  };
   struct Entry {
     Shape input;
     std::shared_ptr<const ShapeField> field;
     std::shared_ptr<Mesher> mesher;
-    std::shared_ptr<Result> result;
-    JobControl job;
-    std::uint64_t generation = 0;  // of the latest submitted job
     float cell_size = 0.0f;
     TriMesh mesh;
     std::uint64_t mesh_revision = 0;
     std::size_t last_meshed_blocks = 0;
   };
 
-  void submit(Entry& e, std::vector<AABB> dirty);
+  void submit(std::uint32_t id, Entry& e, std::vector<AABB> dirty);
 
-  std::unique_ptr<JobPool> m_owned_pool;
-  JobPool* m_pool;
+  JobPool& m_pool;
   GeometryServiceSettings m_settings;
-  std::shared_ptr<Counter> m_counter;
   std::map<std::uint32_t, Entry> m_entries;
   std::uint64_t m_next_mesh_revision = 1;
   std::vector<std::uint32_t> m_last_rebuilt;
+  JobSlots<MeshResult> m_jobs;  // keyed by shape id; last, so its jobs end before the rest goes
 };
 
 }  // namespace bs

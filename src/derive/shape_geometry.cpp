@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
-#include <system_error>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -170,82 +167,43 @@ RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const 
 
 namespace {
 
-// The skeletons of the parts that cannot reuse `previous`'s, two parts at a time: the
-// calling thread takes the even ones of the list, a second thread the odd ones. Each part
-// is independent (region_to_skeleton keeps its buffers per thread), so the result does not
-// depend on the thread timing. false when cancelled.
-bool skeletonise_parts(const Shape& shape, const JobControl& control, const ShapeField* previous,
+// The skeletons of the parts that cannot reuse `previous`'s, on parallel_for: each part is
+// independent (region_to_skeleton keeps its buffers per thread) and lands at its own index,
+// so the result does not depend on the thread timing. false when cancelled.
+bool skeletonise_parts(const Shape& shape, const JobControl& control, const ShapeField* previous, JobPool* pool,
                        std::vector<std::optional<Skeleton2D>>& out) {
   out.assign(shape.parts.size(), std::nullopt);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < shape.parts.size(); ++i)
     if (!(previous && i < previous->parts.size() && same_part(previous->parts[i].source, shape.parts[i])))
       todo.push_back(i);
-  std::vector<char> failed(todo.size(), 0);
-  // The helper thread reports no progress, so the callback never runs concurrently.
+  // Only the calling thread (lane 0) reports progress, so the callback never runs concurrently.
   JobControl quiet = control;
   quiet.progress = {};
-  auto work = [&](std::size_t first) {
-    const JobControl& ctl = first == 0 ? control : quiet;
-    for (std::size_t k = first; k < todo.size(); k += 2) {
-      const ShapePart& part = shape.parts[todo[k]];
-      if (ctl.cancelled()) {
-        failed[k] = 1;
-        return;
-      }
-      auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, ctl));
-      if (!skel) {
-        failed[k] = 1;
-        return;
-      }
-      centre_branch_vertices(*skel, part.region);
-      out[todo[k]] = std::move(*skel);
+  std::vector<char> failed(todo.size(), 0);
+  const bool complete = parallel_for(pool, todo.size(), control, [&](std::size_t k, unsigned lane) {
+    const ShapePart& part = shape.parts[todo[k]];
+    auto skel = region_to_skeleton(part.region, skeleton_settings_for(part.region, lane == 0 ? control : quiet));
+    if (!skel) {
+      failed[k] = 1;
+      return;
     }
-  };
-  std::exception_ptr error;
-  std::thread helper;
-  if (todo.size() >= 2) {
-    try {
-      helper = std::thread([&] {
-        try {
-          work(1);
-        } catch (...) {
-          error = std::current_exception();
-        }
-      });
-    } catch (const std::system_error&) {
-      // No thread to be had: the calling thread does the odd parts too (below).
-    }
-  }
-  const bool threaded = helper.joinable();
-  try {
-    if (threaded) {
-      work(0);
-    } else {
-      work(0);
-      work(1);
-    }
-  } catch (...) {
-    if (threaded) helper.join();
-    throw;
-  }
-  if (threaded) helper.join();
-  if (error) std::rethrow_exception(error);
-  for (char f : failed)
-    if (f) return false;
-  return true;
+    centre_branch_vertices(*skel, part.region);
+    out[todo[k]] = std::move(*skel);
+  });
+  return complete && std::find(failed.begin(), failed.end(), 1) == failed.end();
 }
 
 }  // namespace
 
 std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
-                                            const ShapeField* previous) {
+                                            const ShapeField* previous, JobPool* pool) {
   ShapeField out;
   out.parts.reserve(shape.parts.size());
   std::vector<glm::vec3> points;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
   std::vector<std::optional<Skeleton2D>> skeletons;
-  if (!skeletonise_parts(shape, control, previous, skeletons)) return std::nullopt;
+  if (!skeletonise_parts(shape, control, previous, pool, skeletons)) return std::nullopt;
   for (std::size_t i = 0; i < shape.parts.size(); ++i) {
     if (control.cancelled()) return std::nullopt;
     const ShapePart& part = shape.parts[i];

@@ -47,9 +47,10 @@
 // a part whose input (frame and stamps) is unchanged, bit for bit, at the same index
 // keeps its skeleton instead of re-skeletonising it. The result is identical either way.
 //
-// Threads: when two or more parts need a skeleton, a second thread skeletonises every
-// other one (parts are independent; the result is the same as on one thread). Only the
-// calling thread reports progress.
+// Threads: with a pool, the parts that need a skeleton are skeletonised on parallel_for
+// (core/parallel_for.hpp; the calling thread takes part). Parts are independent and each
+// lands at its own index, so the result is the same on any number of threads; without a
+// pool everything runs on the calling thread. Only the calling thread reports progress.
 //
 // Outputs: ShapeField.field (all parts), and per part its skeleton (plane coordinates and
 // world points), its primitive range in field.primitives() (add order: part by part) and
@@ -65,6 +66,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/job_control.hpp"
+#include "core/parallel_for.hpp"
 #include "implicit/aabb.hpp"
 #include "implicit/field.hpp"
 #include "model/shape.hpp"
@@ -118,6 +120,6 @@ float shape_cell_size(const Field& field, float cells_per_radius = kCellsPerRadi
                       float max_cells_along = 256.0f);
 
 std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
-                                            const ShapeField* previous = nullptr);
+                                            const ShapeField* previous = nullptr, JobPool* pool = nullptr);
 
 }  // namespace bs

@@ -67,18 +67,16 @@ bool tool_is_implemented(Tool t) {
   return false;
 }
 
+// JobPool::default_threads(): hardware_concurrency, at least 2, for meshing jobs and
+// fillings alike (a meshing job splits its blocks over the idle ones).
 Editor::Editor(bool synchronous_geometry)
-    : m_geometry(std::make_unique<GeometryService>([] {
-        GeometryServiceSettings g;
-        g.polygonizer_threads = 2;  // the meshing job may use both cores in bursts
-        return g;
-      }())),
+    : m_pool(std::make_unique<JobPool>(JobPool::default_threads())),
+      m_geometry(std::make_unique<GeometryService>(*m_pool)),
       m_synchronous_geometry(synchronous_geometry),
-      m_fill_pool(std::make_unique<JobPool>(1)),
-      m_fills(std::make_unique<FillService>(*m_fill_pool)) {}
+      m_fills(std::make_unique<FillService>(*m_pool)) {}
 
-// m_fills is declared after m_fill_pool, so it cancels and waits for its jobs before the
-// pool's threads are joined.
+// m_geometry and m_fills are declared after m_pool, so they cancel and wait for their
+// jobs before the pool's threads are joined.
 Editor::~Editor() = default;
 
 const std::vector<FillGeometry>& Editor::fill_geometry() const { return m_fills->fills(); }

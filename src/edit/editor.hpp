@@ -149,6 +149,9 @@ private:
 
   Document m_doc;
   BrushTool m_brush;
+  // The one pool of worker threads, shared by the services: declared before them, so
+  // they cancel and wait for their jobs before its threads are joined.
+  std::unique_ptr<JobPool> m_pool;
   std::unique_ptr<GeometryService> m_geometry;
   AssetLibrary m_assets;
   struct AssetMesh {
@@ -179,7 +182,6 @@ private:
   };
   std::optional<Dolly> m_dolly;
 
-  std::unique_ptr<JobPool> m_fill_pool;
   std::unique_ptr<FillService> m_fills;
   std::uint32_t m_fill_container = 0;
   glm::vec4 m_fill_window{0.0f};

@@ -6,12 +6,13 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
 #include "core/log.hpp"
+#include "core/parallel_for.hpp"
 #include "implicit/scalis_kernel.hpp"
 
 namespace bs {
@@ -513,30 +514,18 @@ bool mesh_blocks(const Field& field, const Lattice& lat, const std::vector<Block
                  const std::vector<std::size_t>& todo, std::vector<BlockMesh*>& results,
                  const PolygonizeSettings& settings) {
   CornerCache cache(cache_owners(blocks, todo));
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  auto worker = [&](bool reporter) {
-    Scratch scratch;
-    for (;;) {
-      if (settings.job.cancelled()) {
-        stop = true;
-        return;
-      }
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      BlockMesher(field, lat, blocks[todo[i]], scratch, *results[i], cache).run();
-      // Only the calling thread reports, so the callback never runs concurrently.
-      if (reporter && (i % 16 == 0)) settings.job.report(float(i) / float(todo.size()));
-    }
-  };
   // Small jobs (a cell: ~200 blocks, ~2 ms) stay on the calling thread: on a busy 2-core
-  // board the second thread's start and scheduling latency costs more than it saves.
-  const unsigned extra = todo.size() >= kMinBlocksPerThread ? std::min(7u, std::max(1u, settings.threads) - 1) : 0;
-  std::vector<std::thread> threads;
-  for (unsigned t = 0; t < extra; ++t) threads.emplace_back(worker, false);
-  worker(true);
-  for (auto& t : threads) t.join();
-  if (stop || settings.job.cancelled()) return false;
+  // board a helper's scheduling latency costs more than it saves.
+  JobPool* pool = todo.size() >= kMinBlocksPerThread ? settings.pool : nullptr;
+  constexpr unsigned kMaxHelpers = 7;  // 8 lanes at most, as when meshing started its own threads (not measured beyond)
+  std::vector<std::optional<Scratch>> scratch(parallel_lanes(pool, kMaxHelpers));  // per lane, made on first use
+  const bool complete = parallel_for(pool, todo.size(), settings.job, [&](std::size_t i, unsigned lane) {
+    if (!scratch[lane]) scratch[lane].emplace();
+    BlockMesher(field, lat, blocks[todo[i]], *scratch[lane], *results[i], cache).run();
+    // Only the calling thread reports, so the callback never runs concurrently.
+    if (lane == 0 && (i % 16 == 0)) settings.job.report(float(i) / float(todo.size()));
+  }, kMaxHelpers);
+  if (!complete || settings.job.cancelled()) return false;
   settings.job.report(1.0f);
   return true;
 }

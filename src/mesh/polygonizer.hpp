@@ -22,8 +22,9 @@
 // in the remaining 2^3-cell leaves; values on block faces are shared between the blocks
 // of a job (a corner's value depends only on the corner, so whichever block computes it
 // publishes the same bits), gradients are computed only at the ends of edges the surface
-// crosses. Blocks are meshed by `threads` threads and assembled in block order, so the
-// output is the same, bit for bit, whatever the thread timing.
+// crosses. Blocks are meshed on parallel_for (core/parallel_for.hpp) over settings.pool and
+// assembled in block order, so the output is the same, bit for bit, on any number of
+// threads and whatever their timing.
 //
 // Outputs: TriMesh positions/normals (one per vertex), indices (3 per triangle, CCW seen
 // from outside). Empty field (or no positive primitive) -> empty mesh; cancelled -> nullopt.
@@ -41,6 +42,8 @@
 
 namespace bs {
 
+class JobPool;
+
 struct PolygonizeSettings {
   // Lattice spacing h. 0 = default_cell_size(field): a third of the smallest radius, so
   // the thinnest tube still spans ~6 cells across, but never finer than the field's
@@ -50,9 +53,10 @@ struct PolygonizeSettings {
   // Region to mesh; empty = the field's bounds. The surface is closed along a clip
   // boundary that cuts it (corners outside count as outside), so the mesh stays closed.
   AABB bounds;
-  // Worker threads for blocks (the calling thread is one of them); jobs under 256 blocks
-  // run on the calling thread alone.
-  unsigned threads = 2;
+  // The pool whose threads help mesh blocks (the calling thread takes part; at most 8
+  // threads in all); null, or a job under 256 blocks: the calling thread alone. Must
+  // outlive the polygonizer.
+  JobPool* pool = nullptr;
   // Cubic Hermite vertex placement from the corner gradients; false = linear interpolation.
   bool refine = true;
   JobControl job;

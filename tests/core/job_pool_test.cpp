@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <future>
 #include <stdexcept>
+#include <vector>
 
 namespace bs {
 
@@ -23,6 +25,26 @@ TEST(JobPool, ThrowingJobDoesNotKillThePool) {
   pool.submit([&] { count = 1; });
   pool.wait_idle();
   EXPECT_EQ(count.load(), 1);
+}
+
+TEST(JobPool, SubmitAheadGoesBeforeQueuedJobs) {
+  JobPool pool(1);
+  std::promise<void> release;
+  std::shared_future<void> gate = release.get_future().share();
+  pool.submit([gate] { gate.wait(); });
+  std::vector<int> order;  // only the pool's one thread writes it
+  pool.submit([&] { order.push_back(1); });
+  pool.submit([&] { order.push_back(2); });
+  pool.submit_ahead([&] { order.push_back(0); });
+  release.set_value();
+  pool.wait_idle();
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(JobPool, DefaultSizeIsAtLeastTwo) {
+  EXPECT_GE(JobPool::default_threads(), 2u);
+  JobPool pool;
+  EXPECT_EQ(pool.thread_count(), JobPool::default_threads());
 }
 
 TEST(JobControl, CancelIsSeenByACopy) {

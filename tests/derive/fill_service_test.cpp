@@ -258,7 +258,7 @@ TEST(FillService, ClonesFillEveryBranchInsideAndApart) {
 
 TEST(FillService, SameDocumentSameClonesOnAnyPool) {
   const Doc d = case_study(7);
-  Pipeline a(1), b(2);
+  Pipeline a(1), b(4);
   const FillGeometry& ga = a.go(d);
   const FillGeometry& gb = b.go(d);
   ASSERT_FALSE(ga.clones.empty());

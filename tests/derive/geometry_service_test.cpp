@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/job_pool.hpp"
 #include "mesh/polygonizer.hpp"
 #include "derive/geometry_service.hpp"
 #include "util/shape_test_helpers.hpp"
@@ -45,7 +46,8 @@ TriMesh full_mesh(const Field& f, float cell) {
 }
 
 TEST(GeometryService, FieldIsSynchronousMeshArrivesAfterWaitAndCollect) {
-  GeometryService geo;
+  JobPool pool(2);
+  GeometryService geo(pool);
   const std::vector<Shape> doc{shape_with(4, {band({-10, 0}, {10, 0}, 2.0f)})};
   geo.sync(doc);
   ASSERT_NE(geo.field(4), nullptr);  // at once, for the next placement
@@ -99,7 +101,8 @@ TEST(GeometryService, NewerRevisionCancelsTheStaleJob) {
 }
 
 TEST(GeometryService, AddedPartReMeshesOnlyItsOwnSupport) {
-  GeometryService geo;
+  JobPool two(2);
+  GeometryService geo(two);
   Shape s = shape_with(1, {band({-40, 0}, {40, 0}, 2.0f)});
   geo.sync({s});
   geo.wait_idle();
@@ -130,7 +133,8 @@ TEST(GeometryService, AddedPartReMeshesOnlyItsOwnSupport) {
 }
 
 TEST(GeometryService, ThinnerPartChangesTheLattice) {
-  GeometryService geo;
+  JobPool two(2);
+  GeometryService geo(two);
   Shape s = shape_with(1, {band({-10, 0}, {10, 0}, 3.0f)});
   geo.sync({s});
   const float coarse = geo.cell_size(1);
@@ -145,7 +149,8 @@ TEST(GeometryService, ThinnerPartChangesTheLattice) {
 }
 
 TEST(GeometryService, ColourOnlyEditRebuildsNothing) {
-  GeometryService geo;
+  JobPool two(2);
+  GeometryService geo(two);
   Shape s = shape_with(1, {band({-10, 0}, {10, 0}, 2.0f)});
   geo.sync({s});
   geo.wait_idle();
@@ -165,7 +170,8 @@ TEST(GeometryService, ColourOnlyEditRebuildsNothing) {
 }
 
 TEST(GeometryService, RemovedShapeDropsItsGeometry) {
-  GeometryService geo;
+  JobPool two(2);
+  GeometryService geo(two);
   const Shape a = shape_with(1, {band({-10, 0}, {10, 0}, 2.0f)});
   const Shape b = shape_with(2, {band({-10, 20}, {10, 20}, 2.0f)});
   geo.sync({a, b});
@@ -195,41 +201,82 @@ TEST(GeometryService, RemovedShapeDropsItsGeometry) {
   EXPECT_TRUE(g2.ids().empty());
   // Destroying a service with a job in flight is safe too.
   {
-    GeometryService g3;
+    GeometryService g3(two);
     g3.sync({a, b});
   }
 }
 
+// A multi-part shape edited over several steps, synced and waited for at each: its meshes.
+// Shape 1 is long and thin (over 256 blocks: the polygonizer splits it over the pool) and
+// gains parts from another viewpoint at each step (build_shape_field skeletonises them on
+// the pool); shape 2 is small (meshed on the job's thread alone).
+std::vector<TriMesh> edit_session(JobPool& pool, std::vector<std::size_t>* meshed_blocks = nullptr) {
+  GeometryService geo(pool);
+  std::vector<TriMesh> out;
+  // Parts cross each other: shape 1 stays one component.
+  std::vector<Shape> doc{shape_with(1, {band({-60, 0}, {60, 0}, 1.0f), band({-60, 3}, {60, -3}, 0.8f)}),
+                         shape_with(2, {band({-5, 15}, {5, 18}, 1.5f)})};
+  for (int step = 0; step < 4; ++step) {
+    ShapePart p = band({0, 0}, {0, 8.0f + float(step)}, 1.2f, glm::vec3(-45.0f + 30.0f * float(step), 0, 0));
+    p.frame.x_axis = glm::vec3(0, 0, 1);  // a plane seen from the side
+    p.frame.y_axis = glm::vec3(0, -1, 0);
+    doc[0].parts.push_back(p);
+    if (step == 2) doc[0].parts.push_back(band({-30, 1.5f}, {30, -1.5f}, 0.9f));
+    doc[0].revision++;
+    geo.sync(doc);
+    geo.wait_idle();
+    geo.collect();
+    out.push_back(*geo.mesh(1));
+    out.push_back(*geo.mesh(2));
+    if (meshed_blocks) meshed_blocks->push_back(geo.last_meshed_blocks(1));
+  }
+  return out;
+}
+
 TEST(GeometryService, WaitIdleMakesRunsIdentical) {
-  auto run = [] {
-    GeometryService geo(GeometryServiceSettings{kCellsPerRadius, 256.0f, 2, 1});
-    std::vector<TriMesh> out;
-    std::vector<Shape> doc{shape_with(1, {band({-20, 0}, {20, 0}, 2.5f)}),
-                           shape_with(2, {band({-5, 15}, {5, 18}, 1.5f)})};
-    for (int step = 0; step < 4; ++step) {
-      // Each step edits shape 1 (appended parts from other viewpoints) and syncs.
-      ShapePart p = band({0, 0}, {0, 8.0f + float(step)}, 1.2f, glm::vec3(-15.0f + 10.0f * float(step), 0, 0));
-      p.frame.x_axis = glm::vec3(0, 0, 1);  // a plane seen from the side
-      p.frame.y_axis = glm::vec3(0, -1, 0);
-      doc[0].parts.push_back(p);
-      doc[0].revision++;
-      geo.sync(doc);
-      geo.wait_idle();
-      geo.collect();
-      out.push_back(*geo.mesh(1));
-      out.push_back(*geo.mesh(2));
-    }
-    return out;
-  };
-  const auto a = run(), b = run();
+  JobPool pool(2);
+  const auto a = edit_session(pool), b = edit_session(pool);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) expect_same_mesh(a[i], b[i]);
   EXPECT_TRUE(test::closed_manifold(a[a.size() - 2]));
   EXPECT_EQ(test::component_count(a[a.size() - 2]), 1u);
 }
 
+TEST(GeometryService, SameMeshesOnPoolsOfOneAndFourThreads) {
+  JobPool one(1), four(4);
+  std::vector<std::size_t> blocks;
+  const auto a = edit_session(one, &blocks), b = edit_session(four);
+  // The first mesh of shape 1 is big enough for the polygonizer to use the pool.
+  ASSERT_FALSE(blocks.empty());
+  EXPECT_GT(blocks.front(), 256u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_FALSE(a[i].empty());
+    expect_same_mesh(a[i], b[i]);
+  }
+  // And the fields (skeletons of several parts at once): same primitives, bit for bit.
+  std::vector<Shape> doc{shape_with(1, {band({-60, 0}, {60, 0}, 1.0f), band({-60, 6}, {60, 9}, 0.8f),
+                                        band({-20, -9}, {25, -4}, 1.3f)})};
+  GeometryService g1(one), g4(four);
+  g1.sync(doc);
+  g4.sync(doc);
+  const auto& p1 = g1.field(1)->primitives();
+  const auto& p4 = g4.field(1)->primitives();
+  ASSERT_EQ(p1.size(), p4.size());
+  for (std::size_t i = 0; i < p1.size(); ++i) {
+    EXPECT_EQ(p1[i].a, p4[i].a);
+    EXPECT_EQ(p1[i].u, p4[i].u);
+    EXPECT_EQ(p1[i].length, p4[i].length);
+    EXPECT_EQ(p1[i].ra, p4[i].ra);
+    EXPECT_EQ(p1[i].slope, p4[i].slope);
+    EXPECT_EQ(p1[i].weight, p4[i].weight);
+  }
+}
+
 TEST(GeometryService, EmptyAndDuplicateInputIsHandled) {
-  GeometryService geo;
+  JobPool two(2);
+  GeometryService geo(two);
   // A shape with no parts, and one whose only part is fully erased.
   Shape empty = shape_with(1, {});
   ShapePart erased = band({-5, 0}, {5, 0}, 1.0f);

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/job_pool.hpp"
 #include "mesh/polygonizer.hpp"
 #include "util/shape_test_helpers.hpp"
 #include "util/mesh_checks.hpp"
@@ -69,18 +70,21 @@ struct Timing {
 };
 
 // Region -> placement -> field -> mesh, timed per stage.
+// `threads` in all: the calling one, helped by a pool of threads - 1.
 TriMesh create(const CommittedRegion& r, const Camera& cam, unsigned threads, Timing& t) {
+  static JobPool one(1);
+  JobPool* pool = threads >= 2 ? &one : nullptr;
   const double t0 = now_ms(), c0 = cpu_ms();
   const Placement pl = place_region(r.region, r.aspect, cam, {});
   Shape shape;
   shape.id = 1;
   shape.parts.push_back(pl.part);
-  auto sf = build_shape_field(shape, JobControl{});
+  auto sf = build_shape_field(shape, JobControl{}, nullptr, pool);
   const double t1 = now_ms();
   // As the geometry service meshes it: its lattice rule, an incremental polygonizer.
   IncrementalPolygonizer poly([&] {
     PolygonizeSettings ps;
-    ps.threads = threads;
+    ps.pool = pool;
     ps.cell_size = shape_cell_size(sf->field);
     return ps;
   }());

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/job_pool.hpp"
 #include "mesh/mesh_measure.hpp"
 #include "mesh/polygonizer.hpp"
 #include "test_shapes.hpp"
@@ -12,10 +13,16 @@
 namespace bs {
 namespace {
 
+// `threads` in all: the calling one, helped by a pool of threads - 1 (kept for the run).
+JobPool* helpers_for(unsigned threads) {
+  static JobPool one(1), three(3);
+  return threads >= 4 ? &three : threads >= 2 ? &one : nullptr;
+}
+
 TriMesh mesh_of(const Field& f, float cell = 0.0f, unsigned threads = 2) {
   PolygonizeSettings s;
   s.cell_size = cell;
-  s.threads = threads;
+  s.pool = helpers_for(threads);
   auto m = polygonize(f, s);
   EXPECT_TRUE(m.has_value());
   return m ? *m : TriMesh{};
@@ -175,7 +182,7 @@ TEST(Polygonizer, EmptyAndHoleOnlyFieldsGiveEmptyMeshes) {
 TEST(Polygonizer, DeterministicAcrossRunsAndThreadCounts) {
   Field f;
   test::vessel(0.5f).add_to(f);
-  const TriMesh a = mesh_of(f, 0.0f, 2), b = mesh_of(f, 0.0f, 2), c = mesh_of(f, 0.0f, 1);
+  const TriMesh a = mesh_of(f, 0.0f, 2), b = mesh_of(f, 0.0f, 4), c = mesh_of(f, 0.0f, 1);
   EXPECT_EQ(a.positions, b.positions);
   EXPECT_EQ(a.normals, b.normals);
   EXPECT_EQ(a.indices, b.indices);
