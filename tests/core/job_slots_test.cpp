@@ -98,8 +98,9 @@ TEST(JobSlots, ARunningJobSupersededIsCancelledAndItsResultNeverLands) {
     });
     inside.fetch_sub(1);
   });
-  // The first job's streamed item went with the supersede.
-  slots.take(1, [&](Value& r) { EXPECT_TRUE(r.items.empty()); });
+  // The first job's streamed item went with the supersede (the second job may have
+  // published already).
+  slots.take(1, [&](Value& r) { EXPECT_TRUE(r.items.empty() || r.items == std::vector<int>{2}); });
   slots.wait_idle();
   EXPECT_TRUE(saw_cancel.load());
   EXPECT_TRUE(second_ran.load());
