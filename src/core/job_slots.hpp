@@ -144,12 +144,11 @@ public:
       slot->latest.store(gen);
       slot->value = Result{};
     }
-    // After `latest`: a job that clears the flag and then still finds itself the latest
-    // (see below) is seen to be superseded through the flag.
+    // After `latest` (see the job's start, below).
     slot->control.cancel();
     slot->progress.store(0.0f);
     m_group->enter();
-    m_pool.submit([group = m_group, slot, gen, work = std::move(work)] {
+    auto job = [group = m_group, slot, gen, work = std::move(work)] {
       struct Done {
         detail::JobGroup& group;
         Slot& slot;
@@ -162,12 +161,20 @@ public:
       if (slot->latest.load() != gen) return;
       std::lock_guard run_lock(slot->run);
       slot->running.store(gen);
+      // Lower the key's flag for this job, then look again: a submit since raised the flag
+      // after moving `latest`, so either this check or the job's own polling sees it.
       slot->control.cancel_flag->store(false);
       if (slot->latest.load() != gen) return;  // superseded while waiting for the previous job
       group->run.fetch_add(1);
       JobRun<Result> r(*slot, gen);
       work(r);
-    });
+    };
+    try {
+      m_pool.submit(std::move(job));
+    } catch (...) {
+      m_group->leave();  // never queued: nothing will count it out
+      throw;
+    }
     return gen;
   }
 
