@@ -69,20 +69,18 @@ Editor::Editor(bool synchronous_geometry, const ToolTable& tools)
     : m_table(tools),
       m_actions(make_action_registry(tools)),
       m_synchronous_geometry(synchronous_geometry),
-      m_pool(std::make_unique<JobPool>(1)),
-      m_geometry(std::make_unique<GeometryService>([] {
-        GeometryServiceSettings g;
-        g.polygonizer_threads = 2;  // the meshing job may use both cores in bursts
-        return g;
-      }())),
+      m_pool(std::make_unique<JobPool>(JobPool::default_threads())),
+      m_geometry(std::make_unique<GeometryService>(*m_pool)),
       m_fills(std::make_unique<FillService>(*m_pool)) {
   if (m_table.rows().empty()) throw std::invalid_argument("editor: the tool table is empty");
   for (const ToolInfo& row : m_table.rows()) m_tools.push_back(row.make ? row.make() : nullptr);
   if (Tool* t = current()) t->select(*this);
 }
 
-// The services are declared after the pool, so they cancel and wait for their jobs before
-// its threads are joined.
+// JobPool::default_threads(): hardware_concurrency, at least 2, for meshing jobs and
+// fillings alike (a meshing job splits its blocks over the idle ones). The services are
+// declared after the pool, so they cancel and wait for their jobs before its threads are
+// joined.
 Editor::~Editor() = default;
 
 const std::vector<FillGeometry>& Editor::fill_geometry() const { return m_fills->fills(); }
