@@ -2,8 +2,11 @@
 
 #include <GLES3/gl3.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "app/frame.hpp"
 #include "core/paths.hpp"
@@ -41,6 +44,36 @@ std::shared_ptr<HeadlessCanvas> make_canvas(glm::ivec2 size, const std::filesyst
   return c;
 }
 
+// A mesh-item id no document shape uses (document ids count up from 1).
+constexpr std::uint32_t kMovingCellId = 0xFFFFFFF0u;
+
+// One frame of the case study in which one clone of the filling moves, as an animation
+// would move it: taken out of its source shape's instances and drawn as its own item,
+// shifted a little more each frame. moving = true: a moving item, drawn over the cached
+// still scene; false: a still item whose model matrix changes, so the whole 3D scene is
+// re-baked every frame (what every frame cost before items could say they move).
+std::function<void()> moving_cell_frame(std::shared_ptr<HeadlessCanvas> c, bool moving) {
+  return [c, moving, frame_no = 0]() mutable {
+    SessionFrame f;
+    build_frame(*c->session, c->size, f);
+    for (std::size_t i = 0; i < f.meshes.size(); ++i) {
+      if (f.meshes[i].instances.empty()) continue;
+      draw::MeshItem cell = f.meshes[i];
+      f.meshes[i].instances = cell.instances.first(cell.instances.size() - 1);
+      const float dx = 0.5f * std::sin(0.2f * float(frame_no++));
+      cell.id = kMovingCellId;
+      cell.model = glm::translate(glm::mat4(1.0f), glm::vec3(dx, 0.0f, 0.0f)) * cell.instances.back();
+      cell.instances = {};
+      cell.moving = moving;
+      f.meshes.push_back(cell);
+      break;
+    }
+    f.frame.meshes = f.meshes;
+    c->renderer.draw(f.frame);
+    glFinish();
+  };
+}
+
 }  // namespace
 
 void register_render_steps(bench::Registry& registry) {
@@ -65,6 +98,24 @@ void register_render_steps(bench::Registry& registry) {
                     draw_session(c->renderer, *c->session, c->size);
                     glFinish();
                   });
+                },
+                30});
+  registry.add({"case study frame 1280x800 (a moving cell)",
+                "one headless frame of the case study, the camera still, one clone of the filling moving "
+                "every frame as a moving item: the cached still scene copied, the cell and the ink drawn over it; "
+                "draw + glFinish on llvmpipe",
+                [] {
+                  auto c = make_canvas({1280, 800}, content_path("traces/case_study.json"));
+                  return moving_cell_frame(c, true);
+                },
+                30});
+  registry.add({"case study frame 1280x800 (a moving cell, re-baked)",
+                "the same frame with the moving clone drawn as a still item, so that its model matrix changing "
+                "re-bakes the whole 3D scene every frame (the cost without moving items); draw + glFinish on "
+                "llvmpipe",
+                [] {
+                  auto c = make_canvas({1280, 800}, content_path("traces/case_study.json"));
+                  return moving_cell_frame(c, false);
                 },
                 30});
   registry.add({"fibre field frame 1280x800 (flying)",

@@ -21,6 +21,8 @@ set(BS_SHADER_FILES
   region_composite.frag
   fibre.vert
   fibre.frag
+  point.vert
+  point.frag
 )
 bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
   ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
@@ -32,13 +34,15 @@ add_library(bs_render
   renderer.cpp
   shape_pass.cpp
   fibre_pass.cpp
+  point_pass.cpp
   region_preview.cpp
   offscreen_target.cpp
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}
 )
-# The renderer reads plain data only: draw lists (bs_draw), Camera (bs_model), TriMesh
-# (bs_mesh), Stroke3D (bs_synth), strokes (bs_sketch). Never the editor or the services.
+# The renderer reads plain data only: the frame's draw lists (bs_draw) and the types they
+# hold: Camera (bs_model), TriMesh (bs_mesh), Stroke3D (bs_synth), strokes (bs_sketch).
+# Never the editor or the services.
 target_link_libraries(bs_render
   PUBLIC bs_draw bs_model bs_mesh bs_synth bs_sketch bs_core PkgConfig::GLES
   PRIVATE PkgConfig::STB meshoptimizer::meshoptimizer)

@@ -161,7 +161,7 @@ void FibrePass::destroy(GpuField& g) {
   g.vao = g.vbo = g.ibo = 0;
 }
 
-void FibrePass::upload(GpuField& g, const std::vector<synth::Stroke3D>& strokes) {
+void FibrePass::upload(GpuField& g, std::span<const synth::Stroke3D> strokes) {
   ++m_stats.uploads;
   m_vertices.clear();
   m_indices.clear();
@@ -254,10 +254,10 @@ void FibrePass::upload(GpuField& g, const std::vector<synth::Stroke3D>& strokes)
   }
 }
 
-void FibrePass::sync(std::span<const FibreDraw> fields) {
+void FibrePass::sync(std::span<const draw::RibbonSet> fields) {
   ++m_frame;
-  for (const FibreDraw& f : fields) {
-    if (!f.strokes || f.strokes->empty()) continue;
+  for (const draw::RibbonSet& f : fields) {
+    if (f.strokes.empty()) continue;
     auto [it, inserted] = m_fields.try_emplace(f.id);
     GpuField& g = it->second;
     if (!inserted && g.frame == m_frame) {
@@ -266,7 +266,7 @@ void FibrePass::sync(std::span<const FibreDraw> fields) {
     }
     g.frame = m_frame;
     if (inserted || g.revision != f.revision) {
-      upload(g, *f.strokes);
+      upload(g, f.strokes);
       g.revision = f.revision;
     }
   }
@@ -282,7 +282,7 @@ void FibrePass::sync(std::span<const FibreDraw> fields) {
   m_stats.resident = m_fields.size();
 }
 
-void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px, bool again) {
+void FibrePass::draw(std::span<const draw::RibbonSet> fields, const Camera& camera, glm::ivec2 view_px, bool again) {
   if (!m_ready || fields.empty() || view_px.y < 1) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
   const glm::vec3 eye = camera.eye();
@@ -290,8 +290,8 @@ void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, gl
   const glm::dmat4 dview(view);
 
   bool state_set = false;
-  for (const FibreDraw& f : fields) {
-    if (!f.strokes || f.strokes->empty()) continue;
+  for (const draw::RibbonSet& f : fields) {
+    if (f.strokes.empty()) continue;
     auto it = m_fields.find(f.id);
     if (it == m_fields.end() || it->second.frame != m_frame) continue;
     GpuField& g = it->second;
@@ -303,9 +303,9 @@ void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, gl
       g.drawn = m_frame;
     }
     if (!g.vao || g.index_count == 0) continue;  // every stroke refused at upload
-    const glm::dmat4 to_world(f.field_to_world);
+    const glm::dmat4 to_world(f.to_world);
     const double det = glm::determinant(glm::dmat3(to_world));
-    if (!finite(f.field_to_world) || !(std::abs(det) > 1e-30) ||
+    if (!finite(f.to_world) || !(std::abs(det) > 1e-30) ||
         (f.wrap && !drawable_period(f.depth, f.layers))) {
       ++m_stats.skipped_fields;
       continue;
@@ -313,7 +313,7 @@ void FibrePass::draw(std::span<const FibreDraw> fields, const Camera& camera, gl
     const bool wrap = f.wrap;
     const int layers = wrap ? std::min(f.layers, kMaxLayers) : 1;
     const double h = wrap ? double(f.depth) : 1.0;
-    // The eye in field coordinates (field_to_world is affine; its inverse, in double, also
+    // The eye in field coordinates (to_world is affine; its inverse, in double, also
     // serves a scaled frame).
     const glm::dvec4 eye_field = glm::inverse(to_world) * glm::dvec4(glm::dvec3(eye), 1.0);
     const double cam_z = eye_field.z;

@@ -1,5 +1,6 @@
 #pragma once
-// The fibre pass (paper 6.2): fields of lifted vector strokes (synth::Stroke3D) drawn as
+// The ribbon pass (paper 6.2), draw::RibbonSet (draw/ribbon_set.hpp): fibre fields of lifted
+// vector strokes (synth::Stroke3D) and other 3D strokes (a tool's guides), drawn as
 // view-facing ribbons with an inner colour and a grey-to-black outline blended across
 // the ribbon (a cylindrical look); per stroke, by the distance of its centre to the eye:
 // more transparent, thinner, and lighter (HSL luminance toward 1); the volume repeated in
@@ -43,10 +44,10 @@
 //   straight-alpha blending as the rest of the renderer.
 //
 // A stroke of one distinct point (a dot tapped into the exemplar) is drawn as a disc of its
-// width. Bad input never crashes: a null or empty strokes list draws nothing; a stroke with
+// width. Bad input never crashes: an empty strokes list draws nothing; a stroke with
 // no point, a non-finite point, colour or width, or a width <= 0 is skipped at upload
 // (FibrePassStats::skipped_strokes); a field with a non-finite or singular
-// field_to_world, depth <= 0 or non-finite (wrap only), or layers < 1 (wrap only) is not
+// to_world, depth <= 0 or non-finite (wrap only), or layers < 1 (wrap only) is not
 // drawn (FibrePassStats::skipped_fields); more than 64 layers draw 64.
 // GL objects are created and freed on the render thread with the context current.
 #include <cstddef>
@@ -62,6 +63,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "draw/ribbon_set.hpp"
 #include "render/gl_program.hpp"
 #include "synth/exemplar.hpp"
 
@@ -69,20 +71,9 @@ namespace bs {
 
 struct Camera;
 
-struct FibreDraw {
-  std::uint32_t id = 0;
-  std::uint64_t revision = 0;                         // bump whenever *strokes change
-  const std::vector<synth::Stroke3D>* strokes = nullptr;  // field coordinates (u, v, z)
-  glm::mat4 field_to_world{1.0f};                     // see model/fibre_field.hpp
-  float depth = 1.0f;                                 // h: the depth period
-  // Visible copies in depth. 1 with wrap = false draws the strokes once, as they are (the
-  // flat exemplar while it is being sketched).
-  int layers = 4;
-  bool wrap = true;
-};
-
-// Per frame. Drawing counters are those of this frame's 3D pass: zero when the sheet
-// already held the picture (RenderStats::shapes_rendered).
+// Per frame. Drawing counters are summed over this frame's 3D draws (a re-bake of the
+// cached picture and the moving items, see Renderer): zero when the cached picture held
+// everything. A "field" is one ribbon set.
 struct FibrePassStats {
   std::size_t fields_drawn = 0;
   std::size_t strokes_drawn = 0;    // strokes of the fields drawn (each stroke once)
@@ -128,12 +119,12 @@ public:
 
   std::expected<void, std::string> init();
   // Uploads new/changed fields and frees the buffers of fields no longer listed (or
-  // listed with null/empty strokes). Cheap when nothing changed (a map walk).
-  void sync(std::span<const FibreDraw> fields);
+  // listed with empty strokes). Cheap when nothing changed (a map walk).
+  void sync(std::span<const draw::RibbonSet> fields);
   // Draws the synced fields into the bound framebuffer (viewport of view_px already set),
   // depth tested against its depth buffer, not written. again = true: a second draw in the
   // same frame (over membranes, after their depth: see Renderer), not counted in the stats.
-  void draw(std::span<const FibreDraw> fields, const Camera& camera, glm::ivec2 view_px, bool again = false);
+  void draw(std::span<const draw::RibbonSet> fields, const Camera& camera, glm::ivec2 view_px, bool again = false);
 
   const FibrePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -158,7 +149,7 @@ private:
     float end;              // 0 on the ribbon; -1 / +1: the outer edge of the first / last cap
     std::uint32_t color;    // display-encoded RGBA8
   };
-  void upload(GpuField& g, const std::vector<synth::Stroke3D>& strokes);
+  void upload(GpuField& g, std::span<const synth::Stroke3D> strokes);
   void destroy(GpuField& g);
 
   bool m_ready = false;

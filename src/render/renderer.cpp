@@ -2,8 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
-#include <unordered_set>
+#include <type_traits>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -68,6 +67,9 @@ Renderer::~Renderer() {
   if (m_sheet_fbo) glDeleteFramebuffers(1, &m_sheet_fbo);
   if (m_sheet_tex) glDeleteTextures(1, &m_sheet_tex);
   if (m_sheet_depth) glDeleteRenderbuffers(1, &m_sheet_depth);
+  if (m_frame_fbo) glDeleteFramebuffers(1, &m_frame_fbo);
+  if (m_frame_tex) glDeleteTextures(1, &m_frame_tex);
+  if (m_frame_depth) glDeleteRenderbuffers(1, &m_frame_depth);
 }
 
 std::expected<void, std::string> Renderer::init() {
@@ -92,6 +94,7 @@ std::expected<void, std::string> Renderer::init() {
   keep_heap_for_software_gl();
   if (auto r = m_shapes.init(); !r) return std::unexpected(r.error());
   if (auto r = m_fibres.init(); !r) return std::unexpected(r.error());
+  if (auto r = m_points.init(); !r) return std::unexpected(r.error());
   if (auto r = m_region.init(); !r) return std::unexpected(r.error());
   m_paper_size = m_paper.uniform("u_size");
   m_paper_seed = m_paper.uniform("u_seed");
@@ -219,6 +222,10 @@ void Renderer::ensure_sheet(glm::ivec2 size) {
   if (m_sheet_tex) glDeleteTextures(1, &m_sheet_tex);
   if (m_sheet_depth) glDeleteRenderbuffers(1, &m_sheet_depth);
   m_sheet_depth = 0;
+  if (m_frame_fbo) glDeleteFramebuffers(1, &m_frame_fbo);
+  if (m_frame_tex) glDeleteTextures(1, &m_frame_tex);
+  if (m_frame_depth) glDeleteRenderbuffers(1, &m_frame_depth);
+  m_frame_fbo = m_frame_tex = m_frame_depth = 0;
   glGenTextures(1, &m_sheet_tex);
   glBindTexture(GL_TEXTURE_2D, m_sheet_tex);
   glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, size.x, size.y);
@@ -272,80 +279,191 @@ void Renderer::ensure_sheet_depth() {
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_sheet_depth);
 }
 
-bool Renderer::FibreKey::operator==(const FibreKey& o) const {
-  return id == o.id && revision == o.revision && strokes == o.strokes &&
-         std::memcmp(&field_to_world, &o.field_to_world, sizeof(glm::mat4)) == 0 &&
-         std::memcmp(&depth, &o.depth, sizeof(float)) == 0 && layers == o.layers && wrap == o.wrap;
+void Renderer::ensure_frame_target() {
+  if (m_frame_fbo) return;
+  // The sheet's formats (RGBA8 colour, DEPTH_COMPONENT24): ES 3.0 blits depth only between
+  // identical formats, and the target's own depth (if any) need not be one.
+  glGenTextures(1, &m_frame_tex);
+  glBindTexture(GL_TEXTURE_2D, m_frame_tex);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, m_sheet_size_px.x, m_sheet_size_px.y);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenRenderbuffers(1, &m_frame_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, m_frame_depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, m_sheet_size_px.x, m_sheet_size_px.y);
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glGenFramebuffers(1, &m_frame_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m_frame_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_frame_tex, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_frame_depth);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
 }
 
-bool Renderer::shapes_changed(const FrameInput& in) {
-  std::vector<ShapeKey> keys;
-  std::vector<FibreKey> fibre_keys;
-  glm::mat4 view{0.0f}, projection{0.0f};
-  if (in.camera) {
-    view = in.camera->view_matrix();
-    projection = in.camera->projection_matrix();
-    keys.reserve(in.shapes.size());
-    for (const ShapeDraw& s : in.shapes)
-      if (s.mesh && !s.mesh->empty())
-        keys.push_back({s.id, s.mesh_revision, s.mesh, s.color, s.highlighted, s.model,
-                        std::vector<glm::mat4>(s.instances.begin(), s.instances.end()), s.window});
-    for (const FibreDraw& f : in.fibres)
-      if (f.strokes && !f.strokes->empty())
-        fibre_keys.push_back({f.id, f.revision, f.strokes, f.field_to_world, f.depth, f.layers, f.wrap});
+void Renderer::copy_depth(GLuint src_fbo, GLuint dst_fbo) {
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, src_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, dst_fbo);
+  glBlitFramebuffer(0, 0, m_sheet_size_px.x, m_sheet_size_px.y, 0, 0, m_sheet_size_px.x, m_sheet_size_px.y,
+                    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previous));
+}
+
+void Renderer::Scene::clear() {
+  meshes.clear();
+  ribbons.clear();
+  points.clear();
+}
+
+void Renderer::split_scene(const draw::Frame& in) {
+  m_still.clear();
+  m_moving.clear();
+  if (!in.camera) return;
+  // The first entry of a repeated id, as the passes draw it (they count the duplicates).
+  m_seen.clear();
+  for (const draw::MeshItem& m : in.meshes)
+    if (m.mesh && !m.mesh->empty() && m_seen.insert(m.id).second) (m.moving ? m_moving : m_still).meshes.push_back(m);
+  m_seen.clear();
+  for (const draw::RibbonSet& r : in.ribbons)
+    if (!r.strokes.empty() && m_seen.insert(r.id).second) (r.moving ? m_moving : m_still).ribbons.push_back(r);
+  m_seen.clear();
+  for (const draw::PointSet& p : in.points)
+    if (!p.points.empty() && m_seen.insert(p.id).second) (p.moving ? m_moving : m_still).points.push_back(p);
+}
+
+namespace {
+
+template <class T>
+void put(std::vector<std::byte>& key, const T& value) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const auto* p = reinterpret_cast<const std::byte*>(&value);
+  key.insert(key.end(), p, p + sizeof(T));
+}
+
+// The sheet key below lists every member of the item kinds and of the material. These
+// mirror them, so that a new member (which changes the size, as almost any does) fails the
+// build here until it is keyed too.
+struct KeyedMaterial {
+  glm::vec4 color;
+  bool highlighted;
+  glm::vec4 window;
+};
+struct KeyedMeshItem {
+  std::uint32_t id;
+  std::uint64_t mesh_revision;
+  const TriMesh* mesh;
+  draw::Material material;
+  glm::mat4 model;
+  std::span<const glm::mat4> instances;
+  bool moving;
+};
+struct KeyedRibbonSet {
+  std::uint32_t id;
+  std::uint64_t revision;
+  std::span<const synth::Stroke3D> strokes;
+  glm::mat4 to_world;
+  float depth;
+  int layers;
+  bool wrap, moving;
+};
+struct KeyedPointSet {
+  std::uint32_t id;
+  std::uint64_t revision;
+  std::span<const draw::Point> points;
+  glm::mat4 to_world;
+  bool moving;
+};
+static_assert(sizeof(draw::Material) == sizeof(KeyedMaterial), "a new Material member must join the sheet key");
+static_assert(sizeof(draw::MeshItem) == sizeof(KeyedMeshItem), "a new MeshItem member must join the sheet key");
+static_assert(sizeof(draw::RibbonSet) == sizeof(KeyedRibbonSet), "a new RibbonSet member must join the sheet key");
+static_assert(sizeof(draw::PointSet) == sizeof(KeyedPointSet), "a new PointSet member must join the sheet key");
+
+}  // namespace
+
+void Renderer::make_sheet_key(std::vector<std::byte>& key, const glm::mat4& view, const glm::mat4& projection,
+                              bool movers) const {
+  key.clear();
+  put(key, std::uint8_t(movers));
+  // Without still 3D items the camera does not matter: orbiting an empty scene keeps the sheet.
+  if (m_still.empty()) return;
+  put(key, view);
+  put(key, projection);
+  put(key, m_still.meshes.size());
+  for (const draw::MeshItem& m : m_still.meshes) {
+    put(key, m.id);
+    put(key, m.mesh_revision);
+    put(key, m.mesh);
+    put(key, m.material.color);
+    put(key, std::uint8_t(m.material.highlighted));
+    put(key, m.material.window);
+    put(key, m.model);
+    put(key, m.instances.size());
+    const auto* p = reinterpret_cast<const std::byte*>(m.instances.data());
+    key.insert(key.end(), p, p + m.instances.size_bytes());  // clones streaming in change the picture too
   }
-  // Without shapes or fibres the camera does not matter: orbiting an empty scene keeps the sheet.
-  if (keys.empty() && fibre_keys.empty()) view = projection = glm::mat4(0.0f);
-  // A camera change only counts as motion against an earlier 3D frame (the first picture
-  // of a scene is a still one).
-  const bool had_3d = !m_shape_keys.empty() || !m_fibre_keys.empty();
-  m_camera_moved = had_3d && (view != m_view_key || projection != m_projection_key);
-  const bool changed = keys != m_shape_keys || fibre_keys != m_fibre_keys || view != m_view_key ||
-                       projection != m_projection_key;
-  m_shape_keys = std::move(keys);
-  m_fibre_keys = std::move(fibre_keys);
-  m_view_key = view;
-  m_projection_key = projection;
-  return changed;
+  put(key, m_still.ribbons.size());
+  for (const draw::RibbonSet& r : m_still.ribbons) {
+    put(key, r.id);
+    put(key, r.revision);
+    put(key, r.strokes.data());
+    put(key, r.strokes.size());
+    put(key, r.to_world);
+    put(key, r.depth);
+    put(key, r.layers);
+    put(key, std::uint8_t(r.wrap));
+  }
+  put(key, m_still.points.size());
+  for (const draw::PointSet& p : m_still.points) {
+    put(key, p.id);
+    put(key, p.revision);
+    put(key, p.points.data());
+    put(key, p.points.size());
+    put(key, p.to_world);
+  }
 }
 
-void Renderer::draw_3d(const FrameInput& in) {
-  if (m_fibre_keys.empty())
-    m_shapes.draw(in.shapes, *in.camera, m_camera_moved);
-  else
-    draw_3d_with_fibres(in);
-}
-
-void Renderer::draw_3d_with_fibres(const FrameInput& in) {
-  // ShapePass draws its opaque shapes then its transparent ones in one call; called once
-  // per half (the shapes split by its own opacity rule), it draws exactly what one call
-  // draws, with the fibres between. A repeated id keeps its first entry, as ShapePass does.
-  std::unordered_set<std::uint32_t> seen;
-  m_split_scratch.clear();
-  for (const ShapeDraw& s : in.shapes)
-    if (s.mesh && !s.mesh->empty() && seen.insert(s.id).second) m_split_scratch.push_back(s);
-  auto is_opaque = [](const ShapeDraw& s) { return s.color.a >= 0.999f; };
-  const auto opaque = std::size_t(std::stable_partition(m_split_scratch.begin(), m_split_scratch.end(), is_opaque) -
-                       m_split_scratch.begin());
-  const std::span<const ShapeDraw> all(m_split_scratch);
-  if (opaque > 0) m_shapes.draw(all.first(opaque), *in.camera, m_camera_moved);
-  m_fibres.draw(in.fibres, *in.camera, in.size);
-  if (opaque < all.size()) {
-    const auto transparent = all.subspan(opaque);
-    m_shapes.draw(transparent, *in.camera, m_camera_moved);
-    // Fibres in front of a membrane: the membrane's depth, then the fibres again, which
-    // now pass only where they lie in front of it and are drawn over it, untinted. About a
-    // third of the 3D pass on llvmpipe, so a moving camera goes without (the fibres are
-    // tinted for those frames) and the first still frame redraws with it.
-    if (m_camera_moved) {
-      m_fibres_over_membranes_skipped = true;
-    } else {
-      m_shapes.draw(transparent, *in.camera, false, ShapePass::Mode::transparent_front_depth);
-      m_fibres.draw(in.fibres, *in.camera, in.size, true);
+bool Renderer::draw_3d(const Scene& scene, const draw::Frame& in, bool save_opaque_depth) {
+  const Camera& camera = *in.camera;
+  const std::size_t motion_meshes = m_shapes.stats().motion_meshes;
+  bool skipped_over_membranes = false;
+  if (scene.ribbons.empty() && scene.points.empty()) {
+    m_shapes.draw(scene.meshes, camera, m_camera_moved);
+  } else {
+    // ShapePass draws its opaque meshes then its transparent ones in one call; called once
+    // per half (split by its own opacity rule), it draws exactly what one call draws, with
+    // the ribbons and points between.
+    m_opaque_scratch.assign(scene.meshes.begin(), scene.meshes.end());
+    auto is_opaque = [](const draw::MeshItem& m) { return m.material.color.a >= 0.999f; };
+    const auto opaque = std::size_t(
+        std::stable_partition(m_opaque_scratch.begin(), m_opaque_scratch.end(), is_opaque) - m_opaque_scratch.begin());
+    const std::span<const draw::MeshItem> all(m_opaque_scratch);
+    if (opaque > 0) m_shapes.draw(all.first(opaque), camera, m_camera_moved);
+    m_fibres.draw(scene.ribbons, camera, in.size);
+    m_points.draw(scene.points, camera, in.size);
+    if (opaque < all.size()) {
+      const auto transparent = all.subspan(opaque);
+      m_shapes.draw(transparent, camera, m_camera_moved);
+      // Ribbons and points in front of a membrane: the membrane's depth, then them again,
+      // now passing only where they lie in front of it and drawn over it, untinted. About a
+      // third of the 3D pass on llvmpipe, so a moving camera goes without (they are tinted
+      // for those frames) and the first still frame redraws with it.
+      if (m_camera_moved) {
+        skipped_over_membranes = true;
+      } else {
+        if (save_opaque_depth) copy_depth(m_sheet_fbo, m_frame_fbo);
+        m_shapes.draw(transparent, camera, false, ShapePass::Mode::transparent_front_depth);
+        m_fibres.draw(scene.ribbons, camera, in.size, true);
+        m_points.draw(scene.points, camera, in.size, true);
+        if (save_opaque_depth) copy_depth(m_frame_fbo, m_sheet_fbo);
+      }
     }
   }
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  return skipped_over_membranes || m_shapes.stats().motion_meshes > motion_meshes;
 }
 
 void Renderer::sync_ui(const ui::DrawList& list) {
@@ -376,10 +494,11 @@ void Renderer::sync_ui(const ui::DrawList& list) {
   upload(m_ui_line_buf, m_scratch, 0, 0);
 }
 
-void Renderer::draw(const FrameInput& in) {
+void Renderer::draw(const draw::Frame& in) {
   m_stats = RenderStats{};
   m_shapes.reset_frame_stats();
   m_fibres.reset_frame_stats();
+  m_points.reset_frame_stats();
   if (!m_ready || in.size.x < 1 || in.size.y < 1) return;
   GLint target = 0;
   glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
@@ -394,11 +513,32 @@ void Renderer::draw(const FrameInput& in) {
   ensure_paper(in.size, in.paper_seed, target);
   ensure_sheet(in.size);
   if (m_stats.paper_rendered) m_sheet_valid = false;
-  m_shapes.sync(in.shapes);
-  m_fibres.sync(in.fibres);
-  if (shapes_changed(in)) m_sheet_valid = false;
-  // The camera has stopped: a picture drawn with motion shortcuts is redrawn in full.
-  else if (m_sheet_in_motion) m_sheet_valid = false;
+  m_shapes.sync(in.meshes);
+  m_fibres.sync(in.ribbons);
+  m_points.sync(in.points);
+  split_scene(in);
+  const bool movers = !m_moving.empty();
+
+  // A camera change only counts as motion against an earlier 3D frame (the first picture
+  // of a scene is a still one).
+  const bool has_3d = !m_still.empty() || movers;
+  glm::mat4 view_m{0.0f}, projection{0.0f};
+  if (has_3d) {
+    view_m = in.camera->view_matrix();
+    projection = in.camera->projection_matrix();
+  }
+  m_camera_moved = has_3d && m_had_3d && (view_m != m_last_view || projection != m_last_projection);
+  m_had_3d = has_3d;
+  m_last_view = view_m;
+  m_last_projection = projection;
+
+  make_sheet_key(m_key_scratch, view_m, projection, movers);
+  if (m_key_scratch != m_sheet_key) {
+    m_sheet_valid = false;
+    m_sheet_key.swap(m_key_scratch);
+  } else if (m_sheet_in_motion) {
+    m_sheet_valid = false;  // the camera has stopped: a picture drawn with motion shortcuts is redrawn in full
+  }
   glViewport(0, 0, in.size.x, in.size.y);
 
   if (auto dirty = m_batch.sync(in.ink, view)) {
@@ -414,30 +554,46 @@ void Renderer::draw(const FrameInput& in) {
     m_sheet_valid = true;
     m_stats.sheet_rebaked = true;
     m_sheet_in_motion = false;
-    m_fibres_over_membranes_skipped = false;
-    if (!m_shape_keys.empty() || !m_fibre_keys.empty()) {
+    if (has_3d) {
       ensure_sheet_depth();
+      if (movers) ensure_frame_target();
       glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
       glDepthMask(GL_TRUE);
       glClear(GL_DEPTH_BUFFER_BIT);
-      draw_3d(in);
-      // Only a picture drawn with motion shortcuts (motion meshes, fibres left under the
-      // membranes) needs redrawing once the camera stops.
-      m_sheet_in_motion = m_shapes.stats().motion_meshes > 0 || m_fibres_over_membranes_skipped;
-      m_stats.shapes_in_motion = m_sheet_in_motion;
-      m_stats.shapes_rendered = true;
+      if (!m_still.empty()) {
+        // Only a picture drawn with motion shortcuts needs redrawing once the camera stops.
+        m_sheet_in_motion = draw_3d(m_still, in, movers);
+        m_stats.shapes_in_motion = m_sheet_in_motion;
+        m_stats.shapes_rendered = true;
+      }
     }
   }
   // Straight alpha for colour; alpha accumulates coverage so a read-back image is opaque.
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  if (m_batch.mesh().indices.size() > m_sheet_indices) {
-    glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
+  if (!movers) {
+    if (m_batch.mesh().indices.size() > m_sheet_indices) {
+      glBindFramebuffer(GL_FRAMEBUFFER, m_sheet_fbo);
+      glEnable(GL_BLEND);
+      draw_mesh(m_ink_buf, view, m_sheet_indices);
+      m_stats.triangles_baked = (m_batch.mesh().indices.size() - m_sheet_indices) / 3;
+      m_sheet_indices = m_batch.mesh().indices.size();
+    }
+    copy_to(m_sheet_fbo, m_sheet_tex, target);
+  } else {
+    // The sheet (still scene, its opaque depth) into the frame target, the movers over it,
+    // then the finished ink, which stays over the whole scene.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_sheet_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_frame_fbo);
+    glBlitFramebuffer(0, 0, in.size.x, in.size.y, 0, 0, in.size.x, in.size.y,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, m_frame_fbo);
+    draw_3d(m_moving, in, false);
+    m_stats.movers_rendered = true;
     glEnable(GL_BLEND);
-    draw_mesh(m_ink_buf, view, m_sheet_indices);
-    m_stats.triangles_baked = (m_batch.mesh().indices.size() - m_sheet_indices) / 3;
-    m_sheet_indices = m_batch.mesh().indices.size();
+    draw_mesh(m_ink_buf, view);
+    m_stats.ink_triangles_drawn = m_batch.mesh().indices.size() / 3;
+    copy_to(m_frame_fbo, m_frame_tex, target);
   }
-  copy_to(m_sheet_fbo, m_sheet_tex, target);
   glEnable(GL_BLEND);
 
   m_scratch.clear();
@@ -449,12 +605,13 @@ void Renderer::draw(const FrameInput& in) {
     draw_mesh(m_live_buf, view);
   }
 
-  m_region.draw(in.region_preview, in.region_aspect, in.region_color, in.size, target);
+  m_region.draw(in.region.stamps, in.region.aspect, in.region.color, in.size, target);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   m_stats.region = m_region.stats();
   m_stats.shapes = m_shapes.stats();
   m_stats.fibres = m_fibres.stats();
+  m_stats.points = m_points.stats();
 
   if (in.ui) {
     sync_ui(*in.ui);

@@ -51,7 +51,7 @@ struct ShapePass::Layer {
   float key;
   std::uint32_t id;
   int pass;  // 0 back faces, 1 front faces
-  const ShapeDraw* shape;
+  const draw::MeshItem* shape;
   const void* gpu;
   const glm::mat4* model;  // s.model or one of s.instances
   std::uint32_t instance;  // 0: the shape itself, i + 1: instances[i] (sort tie-break)
@@ -169,9 +169,9 @@ void ShapePass::upload(GpuMesh& g, const TriMesh& mesh) {
   if (m_scratch.capacity() > (std::size_t(1) << 20)) std::vector<float>().swap(m_scratch);
 }
 
-void ShapePass::sync(std::span<const ShapeDraw> shapes) {
+void ShapePass::sync(std::span<const draw::MeshItem> items) {
   ++m_frame;
-  for (const ShapeDraw& s : shapes) {
+  for (const draw::MeshItem& s : items) {
     if (!s.mesh || s.mesh->empty()) continue;
     auto [it, inserted] = m_meshes.try_emplace(s.id);
     GpuMesh& g = it->second;
@@ -198,7 +198,7 @@ void ShapePass::sync(std::span<const ShapeDraw> shapes) {
   m_stats.resident = m_meshes.size();
 }
 
-void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving, Mode mode) {
+void ShapePass::draw(std::span<const draw::MeshItem> items, const Camera& camera, bool camera_moving, Mode mode) {
   const bool depth_only = mode == Mode::transparent_front_depth;
   if (!m_ready) return;
   const glm::mat4 view = camera.view_matrix(), proj = camera.projection_matrix();
@@ -218,7 +218,7 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
 
   std::vector<Layer> opaque, layers;
   std::vector<std::uint32_t> depth_ids;  // depth_only: ids already listed
-  for (const ShapeDraw& s : shapes) {
+  for (const draw::MeshItem& s : items) {
     if (!s.mesh || s.mesh->empty()) continue;
     auto it = m_meshes.find(s.id);
     if (it == m_meshes.end() || it->second.frame != m_frame) continue;
@@ -227,7 +227,9 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
       // Transparent shapes whose front surface hides what is behind it (a see-through
       // window lets it through: such a shape is left out). Drawn again after the colour
       // pass, so the frame's "drawn" marks are not used here.
-      if (!(s.color.a > 0.0f && s.color.a < 0.999f) || (s.window.w > 0.0f && finite(s.window))) continue;
+      const glm::vec4& c = s.material.color;
+      const glm::vec4& w = s.material.window;
+      if (!(c.a > 0.0f && c.a < 0.999f) || (w.w > 0.0f && finite(w))) continue;
       if (std::find(depth_ids.begin(), depth_ids.end(), s.id) != depth_ids.end()) continue;
       depth_ids.push_back(s.id);
     } else {
@@ -235,7 +237,8 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
       g.drawn = m_frame;
     }
     if (!g.valid) continue;
-    if (!std::isfinite(s.color.a)) continue;
+    const float alpha = s.material.color.a;
+    if (!std::isfinite(alpha)) continue;
     // The shape itself, then its instances (clones of a cell share its GPU mesh): each
     // placement is culled and sorted on its own.
     for (std::uint32_t k = 0; k <= s.instances.size(); ++k) {
@@ -256,9 +259,9 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
       }
       if (depth_only) {
         opaque.push_back({dist - r, s.id, 1, &s, &g, &model, k});  // front faces, front to back
-      } else if (s.color.a >= 0.999f) {
+      } else if (alpha >= 0.999f) {
         opaque.push_back({dist - r, s.id, 1, &s, &g, &model, k});
-      } else if (s.color.a > 0.0f) {
+      } else if (alpha > 0.0f) {
         layers.push_back({dist + r, s.id, 0, &s, &g, &model, k});
         layers.push_back({dist - r, s.id, 1, &s, &g, &model, k});
       }
@@ -277,7 +280,7 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
   if (opaque.empty() && layers.empty()) return;
 
   if (depth_only) {
-    draw_depth(opaque, view, proj, moving);
+    draw_depth(opaque, view, proj, camera_moving);
     return;
   }
   glUseProgram(m_program.id());
@@ -295,7 +298,8 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
 
   const void* last_uniforms = nullptr;
   auto draw_layer = [&](const Layer& l) {
-    const ShapeDraw& s = *l.shape;
+    const draw::MeshItem& s = *l.shape;
+    const draw::Material& mat = s.material;
     const GpuMesh& g = *static_cast<const GpuMesh*>(l.gpu);
     if (last_uniforms != l.model) {
       last_uniforms = l.model;
@@ -303,18 +307,18 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
       const glm::mat3 nm = glm::transpose(glm::inverse(glm::mat3(mv)));
       glUniformMatrix4fv(m_u_model_view, 1, GL_FALSE, &mv[0][0]);
       glUniformMatrix3fv(m_u_normal, 1, GL_FALSE, &nm[0][0]);
-      glm::vec4 c = glm::clamp(s.color, glm::vec4(0.0f), glm::vec4(1.0f));
-      if (s.highlighted) c = glm::vec4(glm::mix(glm::vec3(c), glm::vec3(1.0f), look.highlight_lift), c.a);
+      glm::vec4 c = glm::clamp(mat.color, glm::vec4(0.0f), glm::vec4(1.0f));
+      if (mat.highlighted) c = glm::vec4(glm::mix(glm::vec3(c), glm::vec3(1.0f), look.highlight_lift), c.a);
       const glm::vec4 d = linear_to_srgb(c);
       glUniform4f(m_u_color, d.r, d.g, d.b, c.a);
-      glUniform1f(m_u_outline, s.highlighted ? look.highlight_outline_px : look.outline_px);
-      const bool window = s.window.w > 0.0f && finite(s.window);
-      const glm::vec3 wc = window ? glm::vec3(view * glm::vec4(glm::vec3(s.window), 1.0f)) : glm::vec3(0.0f);
-      glUniform4f(m_u_window, wc.x, wc.y, wc.z, window ? s.window.w : 0.0f);
+      glUniform1f(m_u_outline, mat.highlighted ? look.highlight_outline_px : look.outline_px);
+      const bool window = mat.window.w > 0.0f && finite(mat.window);
+      const glm::vec3 wc = window ? glm::vec3(view * glm::vec4(glm::vec3(mat.window), 1.0f)) : glm::vec3(0.0f);
+      glUniform4f(m_u_window, wc.x, wc.y, wc.z, window ? mat.window.w : 0.0f);
     }
     glCullFace(l.pass == 0 ? GL_FRONT : GL_BACK);
     glBindVertexArray(g.vao);
-    const bool lod = moving && g.lod_count > 0;
+    const bool lod = camera_moving && g.lod_count > 0;
     glDrawElements(GL_TRIANGLES, GLsizei(lod ? g.lod_count : g.index_count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(lod ? g.lod_first * sizeof(std::uint32_t) : 0));
     ++m_stats.layers;
@@ -335,7 +339,8 @@ void ShapePass::draw(std::span<const ShapeDraw> shapes, const Camera& camera, bo
   glDisable(GL_CULL_FACE);
 }
 
-void ShapePass::draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj, bool moving) {
+void ShapePass::draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj,
+                           bool camera_moving) {
   glUseProgram(m_depth_program.id());
   glUniformMatrix4fv(m_u_depth_projection, 1, GL_FALSE, &proj[0][0]);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -351,7 +356,7 @@ void ShapePass::draw_depth(std::span<const Layer> layers, const glm::mat4& view,
     const glm::mat4 mv = view * *l.model;
     glUniformMatrix4fv(m_u_depth_model_view, 1, GL_FALSE, &mv[0][0]);
     glBindVertexArray(g.vao);
-    const bool lod = moving && g.lod_count > 0;
+    const bool lod = camera_moving && g.lod_count > 0;
     glDrawElements(GL_TRIANGLES, GLsizei(lod ? g.lod_count : g.index_count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(lod ? g.lod_first * sizeof(std::uint32_t) : 0));
   }

@@ -1,9 +1,10 @@
 #pragma once
-// The 3D pass: implicit shapes (TriMesh, world units, CCW outward) in the illustration
-// material of shaders/shape.frag (Phong x value noise, pen-and-ink contour), partly
-// transparent, nested shapes visible through their containers.
+// The mesh pass: draw::MeshItem (draw/mesh_item.hpp; TriMesh, CCW outward) in the
+// illustration material of shaders/shape.frag (Phong x value noise, pen-and-ink contour),
+// partly transparent, nested meshes visible through their containers. "Shape" below is
+// any mesh item (a modelled shape, a clone, an imported mesh).
 //
-// GPU meshes are cached by shape id and uploaded only when (id, mesh_revision) is new;
+// GPU meshes are cached by item id and uploaded only when (id, mesh_revision) is new;
 // buffers of ids absent from a frame's list are freed in that frame. A mesh whose indices
 // point past its vertices is refused (not drawn, counted in ShapePassStats::rejected);
 // missing or mismatched normals are recomputed (area-weighted) at upload; non-finite
@@ -36,6 +37,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "draw/mesh_item.hpp"
 #include "mesh/tri_mesh.hpp"
 #include "render/gl_program.hpp"
 
@@ -43,25 +45,9 @@ namespace bs {
 
 struct Camera;
 
-// One shape of the frame, as the app hands it over. ids must be unique within a frame
-// (a repeated id is drawn once, the first entry, and counted in ShapePassStats::duplicates).
-struct ShapeDraw {
-  std::uint32_t id = 0;
-  std::uint64_t mesh_revision = 0;  // bump whenever *mesh changes
-  const TriMesh* mesh = nullptr;    // null or empty: not drawn (its buffers are freed)
-  glm::vec4 color{0.8f, 0.8f, 0.8f, 0.6f};  // linear RGB + opacity (>= 0.999: opaque)
-  bool highlighted = false;                 // selected / under the pen: thicker contour, lifted colour
-  glm::mat4 model{1.0f};  // object (mesh) units to world; animation moves shapes without re-upload
-  // More placements of the same mesh and material (the clones of a container filling):
-  // each is drawn, culled and depth-sorted like the shape itself; the mesh is uploaded once.
-  std::span<const glm::mat4> instances{};
-  // A see-through window into the shape: world centre (xyz) and radius (w); the surface is
-  // fully transparent within 0.8 w and fades out up to w. w <= 0: none.
-  glm::vec4 window{0.0f};
-};
-
-// Per frame. Drawing counters (shapes_drawn, triangles, layers, culled) are those of this
-// frame's 3D pass: zero when the sheet already held the picture (RenderStats::shapes_rendered).
+// Per frame. Drawing counters (shapes_drawn, triangles, layers, culled) are summed over this
+// frame's 3D draws (a re-bake of the cached picture and the moving items, see Renderer):
+// zero when the cached picture held everything.
 struct ShapePassStats {
   std::size_t shapes_drawn = 0;   // placements drawn (a shape and each of its instances)
   std::size_t triangles = 0;      // triangles of the shapes drawn (each shape once)
@@ -83,8 +69,8 @@ struct ShapeLook {
   float noise_frequency = 0.55f;       // mottling lattice cells per object unit (um)
   std::uint32_t noise_seed = 1;
   glm::vec3 ink{0.07f, 0.065f, 0.06f};  // display-encoded contour colour
-  // Motion level of detail: while the camera moves (draw(..., moving = true)) a mesh of at
-  // least motion_lod_min_triangles is drawn from a simplified index list over its own
+  // Motion level of detail: while the camera moves (draw(..., camera_moving = true)) a mesh
+  // of at least motion_lod_min_triangles is drawn from a simplified index list over its own
   // vertices (meshoptimizer's quadric edge collapse, made once at upload): about
   // motion_lod_fraction of its triangles, never moving the surface by more than
   // motion_lod_error object units (um; a cell is ~7.5 across). On llvmpipe a 100k-triangle
@@ -105,15 +91,16 @@ public:
   std::expected<void, std::string> init();
   // Uploads new/changed meshes and frees the buffers of shapes no longer listed. Cheap
   // when nothing changed (a map walk).
-  void sync(std::span<const ShapeDraw> shapes);
-  // Draws the synced shapes into the bound framebuffer (viewport already set), which must
-  // have a depth buffer cleared by the caller. Shapes whose bounding sphere is outside the
+  void sync(std::span<const draw::MeshItem> items);
+  // Draws the listed, synced shapes into the bound framebuffer (viewport already set), which
+  // must have a depth buffer, cleared or holding the depth of what is already drawn there. Shapes whose bounding sphere is outside the
   // view frustum are skipped (ShapePassStats::culled).
   // color: the shapes as described above. transparent_front_depth: only the depth of the
   // transparent shapes' front faces (no colour, no stats), written over what is there - the
   // renderer uses it to draw the fibres in front of membranes over them.
   enum class Mode { color, transparent_front_depth };
-  void draw(std::span<const ShapeDraw> shapes, const Camera& camera, bool moving = false, Mode mode = Mode::color);
+  void draw(std::span<const draw::MeshItem> items, const Camera& camera, bool camera_moving = false,
+            Mode mode = Mode::color);
 
   const ShapePassStats& stats() const { return m_stats; }
   void reset_frame_stats();
@@ -133,7 +120,7 @@ private:
   };
   void upload(GpuMesh& g, const TriMesh& mesh);
   struct Layer;
-  void draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj, bool moving);
+  void draw_depth(std::span<const Layer> layers, const glm::mat4& view, const glm::mat4& proj, bool camera_moving);
   void destroy(GpuMesh& g);
 
   bool m_ready = false;

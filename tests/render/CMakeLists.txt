@@ -3,6 +3,8 @@
 add_executable(test_render
   render_test.cpp
   shape_render_test.cpp
+  point_render_test.cpp
+  moving_render_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/util/image_compare.cpp
   ${CMAKE_SOURCE_DIR}/src/platform/egl_surfaceless.cpp
 )

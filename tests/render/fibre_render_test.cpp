@@ -114,11 +114,11 @@ std::vector<synth::Stroke3D> fibre_field(int count, std::uint64_t seed, float sp
   return out;
 }
 
-FrameInput fibre_frame(const Camera& cam, const FibreDraw& f, glm::ivec2 size = kSize) {
-  FrameInput in;
+draw::Frame fibre_frame(const Camera& cam, const draw::RibbonSet& f, glm::ivec2 size = kSize) {
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.fibres = std::span<const FibreDraw>(&f, 1);
+  in.ribbons = std::span<const draw::RibbonSet>(&f, 1);
   return in;
 }
 
@@ -169,7 +169,7 @@ class FibreRenderTest : public RenderTest {
 protected:
   // Draws with FibrePass alone onto white, with a look that keeps every copy black and
   // full width: what is measured is where the copies are, not how they fade.
-  static RgbaImage draw_flat(std::span<const FibreDraw> fields, const Camera& cam, FibrePassStats* stats = nullptr) {
+  static RgbaImage draw_flat(std::span<const draw::RibbonSet> fields, const Camera& cam, FibrePassStats* stats = nullptr) {
     FibrePass pass;
     EXPECT_TRUE(pass.init().has_value());
     pass.look.far_ink = pass.look.near_ink = glm::vec3(0.0f);
@@ -226,7 +226,7 @@ TEST_F(FibreRenderTest, GoldenFibreField) {
   // wide, coloured, black-outlined; far ones thin, pale and grey.
   const auto strokes = fibre_field(160, 11);
   const Camera cam = camera_at(10.0f);
-  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  draw::RibbonSet f{1, 1, strokes, facing_frame(20.0f), kH, 4, true};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   const RgbaImage img = render(r, fibre_frame(cam, f));
@@ -252,10 +252,10 @@ TEST_F(FibreRenderTest, NearStrokeIsDarkerAndMoreOpaqueThanTheSameStrokeFarAway)
   };
   const auto near = scaled(4.0f), far = scaled(18.0f);
   const std::vector<synth::Stroke3D> none;
-  FibreDraw fn{1, 1, &near, frame, kH, 1, true}, ff{1, 2, &far, frame, kH, 1, true};
+  draw::RibbonSet fn{1, 1, near, frame, kH, 1, true}, ff{1, 2, far, frame, kH, 1, true};
   const RgbaImage img_near = render_once(fibre_frame(cam, fn));
   const RgbaImage img_far = render_once(fibre_frame(cam, ff));
-  FrameInput blank;
+  draw::Frame blank;
   blank.size = kSize;
   const RgbaImage paper = render_once(blank);
   const glm::vec2 c = project_px(cam, frame, {0.0f, -0.3f, 14.0f});
@@ -276,7 +276,7 @@ TEST_F(FibreRenderTest, NearStrokeIsDarkerAndMoreOpaqueThanTheSameStrokeFarAway)
 
 TEST_F(FibreRenderTest, MovingForwardByOnePeriodIsSeamless) {
   const auto strokes = fibre_field(160, 11);
-  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  draw::RibbonSet f{1, 1, strokes, facing_frame(20.0f), kH, 4, true};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   const Camera a = camera_at(10.0f), b = camera_at(10.0f - kH), half = camera_at(10.0f - 0.5f * kH);
@@ -304,9 +304,9 @@ TEST_F(FibreRenderTest, StrokeBehindTheCameraMovesToTheDeepestLayer) {
   const Camera cam = camera_at(10.0f);
   const glm::mat4 frame = facing_frame(20.0f);
   const std::vector<synth::Stroke3D> strokes{line({-2, -6, 9}, {2, -6, 9}, glm::vec4(0, 0, 0, 1), 1.0f)};
-  FibreDraw f{1, 1, &strokes, frame, kH, 4, true};
+  draw::RibbonSet f{1, 1, strokes, frame, kH, 4, true};
   FibrePassStats stats;
-  const RgbaImage img = draw_flat(std::span<const FibreDraw>(&f, 1), cam, &stats);
+  const RgbaImage img = draw_flat(std::span<const draw::RibbonSet>(&f, 1), cam, &stats);
   ASSERT_TRUE(write_png(artifact("bs_fibre_behind.png"), img.width, img.height, img.pixels).has_value());
   EXPECT_EQ(stats.instances, 4u);
   for (float z : {29.0f, 49.0f, 69.0f, 89.0f})
@@ -315,7 +315,7 @@ TEST_F(FibreRenderTest, StrokeBehindTheCameraMovesToTheDeepestLayer) {
   EXPECT_GT(darkest(img, project_px(cam, frame, {0, -6, 109}), 0), 0.95f);
   EXPECT_GT(darkest(img, project_px(cam, frame, {0, -6, 37}), 0), 0.95f);
   // Through the Renderer (the real fade): the deepest copy is faint but drawn.
-  FrameInput blank;
+  draw::Frame blank;
   blank.size = kSize;
   const RgbaImage paper = render_once(blank);
   const RgbaImage real = render_once(fibre_frame(cam, f));
@@ -328,23 +328,23 @@ TEST_F(FibreRenderTest, WrapOffDrawsExactlyOneCopyAsGiven) {
   const glm::mat4 frame = facing_frame(0.0f);
   const std::vector<synth::Stroke3D> strokes{line({-2, -3, 5}, {2, -3, 5}, glm::vec4(0, 0, 0, 1), 0.5f),
                                              line({-2, 3, 5}, {2, 3, 5}, glm::vec4(0, 0, 0, 1), 0.5f)};
-  FibreDraw flat{1, 1, &strokes, frame, kH, 4, false};
+  draw::RibbonSet flat{1, 1, strokes, frame, kH, 4, false};
   FibrePassStats stats;
-  const RgbaImage img = draw_flat(std::span<const FibreDraw>(&flat, 1), cam, &stats);
+  const RgbaImage img = draw_flat(std::span<const draw::RibbonSet>(&flat, 1), cam, &stats);
   EXPECT_EQ(stats.instances, 2u);
   EXPECT_EQ(stats.layers, 1u);
   EXPECT_LT(darkest(img, project_px(cam, frame, {0, -3, 5}), 1), 0.3f);
   EXPECT_LT(darkest(img, project_px(cam, frame, {0, 3, 5}), 1), 0.3f);
   EXPECT_GT(darkest(img, project_px(cam, frame, {0, -3, 25}), 1), 0.95f);
   // With wrap the copy one period deeper is there (the check above can fail).
-  FibreDraw wrapped = flat;
+  draw::RibbonSet wrapped = flat;
   wrapped.wrap = true;
-  const RgbaImage img2 = draw_flat(std::span<const FibreDraw>(&wrapped, 1), cam, &stats);
+  const RgbaImage img2 = draw_flat(std::span<const draw::RibbonSet>(&wrapped, 1), cam, &stats);
   EXPECT_EQ(stats.instances, 8u);
   EXPECT_LT(darkest(img2, project_px(cam, frame, {0, -3, 25}), 1), 0.3f);
   // The preview through the Renderer is the full material: black outline, coloured middle.
   const std::vector<synth::Stroke3D> green{line({-2, 0, 5}, {2, 0, 5}, glm::vec4(0.1f, 0.6f, 0.1f, 1), 0.8f)};
-  FibreDraw preview{2, 1, &green, frame, kH, 1, false};
+  draw::RibbonSet preview{2, 1, green, frame, kH, 1, false};
   const RgbaImage ip = render_once(fibre_frame(cam, preview));
   const glm::vec2 c = project_px(cam, frame, {0, 0, 5});
   const glm::vec3 mid = at(ip, c);
@@ -372,19 +372,19 @@ TEST_F(FibreRenderTest, BadInputIsSkippedAndTheRestIsDrawn) {
   nan_frame[3][1] = nan;
   glm::mat4 flat_frame = frame;
   flat_frame[2] = glm::vec4(0.0f);
-  const std::vector<FibreDraw> fields{
-      {1, 1, nullptr, frame, kH, 4, true},   {2, 1, &empty, frame, kH, 4, true},
-      {3, 1, &mixed, frame, kH, 1, true},    {3, 1, &good, frame, kH, 1, true},  // repeated id
-      {4, 1, &good, nan_frame, kH, 4, true}, {5, 1, &good, flat_frame, kH, 4, true},
-      {6, 1, &good, frame, 0.0f, 4, true},   {7, 1, &good, frame, nan, 4, true},
-      {8, 1, &good, frame, kH, 0, true},     {9, 1, &good, frame, -1.0f, -3, false},  // flat: fine
+  const std::vector<draw::RibbonSet> fields{
+      {1, 1, {}, frame, kH, 4, true},   {2, 1, empty, frame, kH, 4, true},
+      {3, 1, mixed, frame, kH, 1, true},    {3, 1, good, frame, kH, 1, true},  // repeated id
+      {4, 1, good, nan_frame, kH, 4, true}, {5, 1, good, flat_frame, kH, 4, true},
+      {6, 1, good, frame, 0.0f, 4, true},   {7, 1, good, frame, nan, 4, true},
+      {8, 1, good, frame, kH, 0, true},     {9, 1, good, frame, -1.0f, -3, false},  // flat: fine
   };
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
-  FrameInput in;
+  draw::Frame in;
   in.size = kSize;
   in.camera = &cam;
-  in.fibres = fields;
+  in.ribbons = fields;
   const RgbaImage img = render(r, in);
   const FibrePassStats& s = r.stats().fibres;
   EXPECT_EQ(s.skipped_strokes, 5u);
@@ -409,17 +409,17 @@ TEST_F(FibreRenderTest, BadInputIsSkippedAndTheRestIsDrawn) {
 TEST_F(FibreRenderTest, BuffersAreUploadedOncePerRevisionAndFreedWithTheirId) {
   const Camera cam = camera_at(10.0f);
   const auto a = fibre_field(20, 1), b = fibre_field(30, 2);
-  FibreDraw fa{1, 1, &a, facing_frame(20.0f), kH, 4, true}, fb{2, 1, &b, facing_frame(20.0f), kH, 4, true};
+  draw::RibbonSet fa{1, 1, a, facing_frame(20.0f), kH, 4, true}, fb{2, 1, b, facing_frame(20.0f), kH, 4, true};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   OffscreenTarget target;
   ASSERT_TRUE(target.create(kSize.x, kSize.y).has_value());
   target.bind();
-  std::vector<FibreDraw> list{fa, fb};
-  FrameInput in;
+  std::vector<draw::RibbonSet> list{fa, fb};
+  draw::Frame in;
   in.size = kSize;
   in.camera = &cam;
-  in.fibres = list;
+  in.ribbons = list;
   r.draw(in);
   EXPECT_EQ(r.stats().fibres.uploads, 2u);
   EXPECT_EQ(r.stats().fibres.resident, 2u);
@@ -427,16 +427,16 @@ TEST_F(FibreRenderTest, BuffersAreUploadedOncePerRevisionAndFreedWithTheirId) {
   r.draw(in);
   EXPECT_EQ(r.stats().fibres.uploads, 0u);
   list[1].revision = 2;
-  in.fibres = list;
+  in.ribbons = list;
   r.draw(in);
   EXPECT_EQ(r.stats().fibres.uploads, 1u);
   list.pop_back();
-  in.fibres = list;
+  in.ribbons = list;
   r.draw(in);
   EXPECT_EQ(r.stats().fibres.freed, 1u);
   EXPECT_EQ(r.stats().fibres.resident, 1u);
   EXPECT_EQ(r.stats().fibres.strokes_drawn, 20u);
-  in.fibres = {};
+  in.ribbons = {};
   r.draw(in);
   EXPECT_EQ(r.stats().fibres.freed, 1u);
   EXPECT_EQ(r.stats().fibres.resident, 0u);
@@ -446,7 +446,7 @@ TEST_F(FibreRenderTest, BuffersAreUploadedOncePerRevisionAndFreedWithTheirId) {
 TEST_F(FibreRenderTest, StillPictureStaysInTheSheetAndChangesRebake) {
   const auto strokes = fibre_field(40, 5);
   Camera cam = camera_at(10.0f);
-  FibreDraw f{1, 1, &strokes, facing_frame(20.0f), kH, 4, true};
+  draw::RibbonSet f{1, 1, strokes, facing_frame(20.0f), kH, 4, true};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   OffscreenTarget target;
@@ -465,7 +465,7 @@ TEST_F(FibreRenderTest, StillPictureStaysInTheSheetAndChangesRebake) {
   f.revision = 2;
   EXPECT_TRUE(frame().sheet_rebaked) << "revision";
   EXPECT_FALSE(frame().sheet_rebaked);
-  f.field_to_world[3][0] = 0.5f;
+  f.to_world[3][0] = 0.5f;
   EXPECT_TRUE(frame().sheet_rebaked) << "field_to_world";
   f.layers = 3;
   EXPECT_TRUE(frame().sheet_rebaked) << "layers";
@@ -478,7 +478,7 @@ TEST_F(FibreRenderTest, StillPictureStaysInTheSheetAndChangesRebake) {
   EXPECT_FALSE(frame().sheet_rebaked);
   // The cached copy is the picture drawn: back to the first state, re-baked, same pixels.
   cam = camera_at(10.0f);
-  f = FibreDraw{1, 2, &strokes, facing_frame(20.0f), kH, 4, true};
+  f = draw::RibbonSet{1, 2, strokes, facing_frame(20.0f), kH, 4, true};
   EXPECT_TRUE(frame().sheet_rebaked);
   const RgbaImage again{kSize.x, kSize.y, target.read_rgba()};
   EXPECT_EQ(again.pixels, cached.pixels);
@@ -489,16 +489,16 @@ TEST_F(FibreRenderTest, NoDrawableFibresIsTheInkOnlyPath) {
   // and no 3D pass.
   const Camera cam = camera_at(10.0f);
   const std::vector<synth::Stroke3D> empty;
-  const std::vector<FibreDraw> fields{{1, 1, nullptr, facing_frame(0.0f), kH, 4, true},
-                                      {2, 1, &empty, facing_frame(0.0f), kH, 4, true}};
+  const std::vector<draw::RibbonSet> fields{{1, 1, {}, facing_frame(0.0f), kH, 4, true},
+                                      {2, 1, empty, facing_frame(0.0f), kH, 4, true}};
   Stroke ink;
   for (int i = 0; i < 20; ++i) ink.samples.push_back({{0.2f + 0.03f * float(i), 0.5f}, 1.0f, 0.01 * i});
-  FrameInput plain;
+  draw::Frame plain;
   plain.size = kSize;
   plain.ink = std::span<const Stroke>(&ink, 1);
-  FrameInput with = plain;
+  draw::Frame with = plain;
   with.camera = &cam;
-  with.fibres = fields;
+  with.ribbons = fields;
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   const RgbaImage a = render_once(plain);
@@ -514,20 +514,20 @@ TEST_F(FibreRenderTest, OpaqueShapesHideFibresAndMembranesShowThem) {
   cam.aspect = float(kSize.x) / float(kSize.y);
   const glm::mat4 frame = facing_frame(-6.0f);
   const std::vector<synth::Stroke3D> strokes{line({-20, 0, 2}, {20, 0, 2}, glm::vec4(0.1f, 0.1f, 0.6f, 1), 1.2f, 24)};
-  FibreDraw f{1, 1, &strokes, frame, kH, 1, false};
+  draw::RibbonSet f{1, 1, strokes, frame, kH, 1, false};
   const TriMesh ball = sphere(4.0f);
   for (float opacity : {1.0f, 0.4f}) {
-    ShapeDraw s;
+    draw::MeshItem s;
     s.id = 1;
     s.mesh_revision = 1;
     s.mesh = &ball;
-    s.color = {0.9f, 0.85f, 0.7f, opacity};
-    FrameInput in;
+    s.material.color = {0.9f, 0.85f, 0.7f, opacity};
+    draw::Frame in;
     in.size = kSize;
     in.camera = &cam;
-    in.shapes = std::span<const ShapeDraw>(&s, 1);
+    in.meshes = std::span<const draw::MeshItem>(&s, 1);
     const RgbaImage shapes_only = render_once(in);
-    in.fibres = std::span<const FibreDraw>(&f, 1);
+    in.ribbons = std::span<const draw::RibbonSet>(&f, 1);
     const RgbaImage both = render_once(in);
     const glm::vec2 centre = project_px(cam, frame, {0, 0, 2});
     const glm::vec2 beside = project_px(cam, frame, {12, 0, 2});
@@ -547,22 +547,22 @@ TEST_F(FibreRenderTest, FibresInFrontOfAMembraneAreDrawnOverIt) {
   cam.distance = 30.0f;
   cam.aspect = float(kSize.x) / float(kSize.y);
   const TriMesh ball = sphere(4.0f);
-  ShapeDraw s;
+  draw::MeshItem s;
   s.id = 1;
   s.mesh_revision = 1;
   s.mesh = &ball;
-  s.color = {0.9f, 0.3f, 0.3f, 0.5f};
+  s.material.color = {0.9f, 0.3f, 0.3f, 0.5f};
   const glm::vec4 blue{0.1f, 0.1f, 0.6f, 1.0f};
   for (float z : {8.0f, -8.0f}) {  // world depth of the fibre: in front of / behind the sphere
     const glm::mat4 frame = facing_frame(z);
     const std::vector<synth::Stroke3D> strokes{line({-20, 0, 0}, {20, 0, 0}, blue, 1.2f, 24)};
-    FibreDraw f{1, 1, &strokes, frame, kH, 1, false};
-    FrameInput in;
+    draw::RibbonSet f{1, 1, strokes, frame, kH, 1, false};
+    draw::Frame in;
     in.size = kSize;
     in.camera = &cam;
-    in.fibres = std::span<const FibreDraw>(&f, 1);
+    in.ribbons = std::span<const draw::RibbonSet>(&f, 1);
     const RgbaImage fibre_only = render_once(in);
-    in.shapes = std::span<const ShapeDraw>(&s, 1);
+    in.meshes = std::span<const draw::MeshItem>(&s, 1);
     const RgbaImage both = render_once(in);
     const glm::vec2 centre = project_px(cam, frame, {0, 0, 0});
     if (z > 0)

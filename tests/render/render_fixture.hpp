@@ -36,7 +36,7 @@ protected:
   static void TearDownTestSuite() { s_ctx.reset(); }
   void SetUp() override { ASSERT_TRUE(s_ctx.has_value()) << "EGL surfaceless: " << s_error; }
 
-  static RgbaImage render(Renderer& r, const FrameInput& in) {
+  static RgbaImage render(Renderer& r, const draw::Frame& in) {
     OffscreenTarget target;
     auto ok = target.create(in.size.x, in.size.y);
     EXPECT_TRUE(ok.has_value()) << ok.error();
@@ -45,7 +45,7 @@ protected:
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     return {in.size.x, in.size.y, target.read_rgba()};
   }
-  static RgbaImage render_once(const FrameInput& in) {
+  static RgbaImage render_once(const draw::Frame& in) {
     Renderer r;
     auto ok = r.init();
     EXPECT_TRUE(ok.has_value()) << ok.error();

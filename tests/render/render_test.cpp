@@ -54,7 +54,7 @@ TEST_F(RenderTest, GlVersionIsEs30UnderTheOverride) {
 }
 
 TEST_F(RenderTest, PaperHasGrainAndIsDeterministic) {
-  FrameInput in;
+  draw::Frame in;
   in.size = {320, 200};
   in.paper_seed = 7;
   const RgbaImage a = render_once(in);
@@ -90,7 +90,7 @@ TEST_F(RenderTest, PaperHasGrainAndIsDeterministic) {
   // Alpha is opaque.
   for (std::size_t i = 3; i < a.pixels.size(); i += 4) ASSERT_EQ(a.pixels[i], 255);
 
-  FrameInput other = in;
+  draw::Frame other = in;
   other.paper_seed = 8;
   const RgbaImage c = render_once(other);
   auto diff = test::compare_images(c, a, {2, 0.05, 10.0, {}});
@@ -102,7 +102,7 @@ TEST_F(RenderTest, AStrokePutsInkWhereItGoesAndNowhereElse) {
   // fall inside pixels (an edge on a pixel boundary has no partially covered pixel).
   const float cy = 200.25f / 400.0f;
   Stroke s = segment({0.2f, cy}, {0.8f, cy}, 0.02f);
-  FrameInput in;
+  draw::Frame in;
   in.size = {640, 400};
   in.ink = std::span<const Stroke>(&s, 1);
   const RgbaImage img = render_once(in);
@@ -132,7 +132,7 @@ TEST_F(RenderTest, LiveInkIsDrawnAndFinishedInkIsCachedByTail) {
   ASSERT_TRUE(r.init().has_value());
   std::vector<Stroke> ink = {segment({0.1f, 0.2f}, {0.9f, 0.2f}, 0.015f)};
   Stroke live = segment({0.1f, 0.7f}, {0.9f, 0.7f}, 0.015f);
-  FrameInput in;
+  draw::Frame in;
   in.size = {400, 300};
   in.ink = ink;
   in.live_ink = std::span<const Stroke>(&live, 1);
@@ -200,12 +200,12 @@ TEST_F(RenderTest, UiButtonsAppear) {
   st.event_times = {2.0, 5.0};
   st.time = 3.0;
   ui.set_state(st);
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.ui = &ui.draw_list();
   const RgbaImage img = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_ui.png"), img.width, img.height, img.pixels).has_value());
-  FrameInput bare = in;
+  draw::Frame bare = in;
   bare.ui = nullptr;
   const RgbaImage paper = render_once(bare);
 
@@ -267,7 +267,7 @@ TEST_F(RenderTest, TwoHundredStrokesAreCachedAcrossFrames) {
   OffscreenTarget target;
   ASSERT_TRUE(target.create(size.x, size.y).has_value());
   target.bind();
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.ink = ink;
   in.ui = &ui.draw_list();
@@ -304,7 +304,7 @@ TEST_F(RenderTest, AMultisampledTargetGetsTheSameFrame) {
   // A window framebuffer may be multisampled; ES 3.0 cannot blit single-sampled into it,
   // so the renderer copies its cached sheet with a textured triangle there instead.
   Stroke s = segment({0.2f, 0.3f}, {0.8f, 0.6f}, 0.02f);
-  FrameInput in;
+  draw::Frame in;
   in.size = {320, 200};
   in.ink = std::span<const Stroke>(&s, 1);
   const RgbaImage direct = render_once(in);

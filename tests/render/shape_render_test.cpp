@@ -15,6 +15,7 @@
 #include "mesh/tri_mesh.hpp"
 #include "render/png_io.hpp"
 #include "render_fixture.hpp"
+#include "test_meshes.hpp"
 #include "model/camera.hpp"
 #include "sketch/brush_region.hpp"
 #include "sketch/stroke_ribbon.hpp"
@@ -23,44 +24,6 @@
 namespace bs {
 namespace {
 using namespace test_render;
-
-// Icosphere: 20 * 4^level triangles, CCW seen from outside, exact unit normals.
-TriMesh icosphere(int level, float radius, glm::vec3 center = glm::vec3(0.0f)) {
-  const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-  std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  for (auto& p : v) p = glm::normalize(p);
-  std::vector<std::array<std::uint32_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                                                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                                                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  for (int l = 0; l < level; ++l) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
-    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
-      auto key = std::minmax(a, b);
-      auto it = mid.find(key);
-      if (it != mid.end()) return it->second;
-      v.push_back(glm::normalize(v[a] + v[b]));
-      return mid[key] = std::uint32_t(v.size() - 1);
-    };
-    std::vector<std::array<std::uint32_t, 3>> g;
-    for (auto [a, b, c] : f) {
-      const std::uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-      g.push_back({a, ab, ca});
-      g.push_back({b, bc, ab});
-      g.push_back({c, ca, bc});
-      g.push_back({ab, bc, ca});
-    }
-    f.swap(g);
-  }
-  TriMesh m;
-  for (const auto& p : v) {
-    m.positions.push_back(center + radius * p);
-    m.normals.push_back(p);
-  }
-  for (auto [a, b, c] : f) m.indices.insert(m.indices.end(), {a, b, c});
-  return m;
-}
 
 // A vessel-like tube along a gentle S curve in the XY plane, closed by flat caps:
 // rings x segments x 2 triangles.
@@ -135,11 +98,11 @@ TEST_F(ShapeRenderTest, OpaqueSphereIsShadedTowardTheKeyLight) {
   const glm::ivec2 size{400, 400};
   const Camera cam = front_camera(size);
   const TriMesh sphere = icosphere(4, 8.0f);
-  ShapeDraw s{1, 1, &sphere, {0.75f, 0.35f, 0.3f, 1.0f}, false};
-  FrameInput in;
+  draw::MeshItem s{1, 1, &sphere, {{0.75f, 0.35f, 0.3f, 1.0f}, false}};
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   const RgbaImage img = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_shape_opaque.png"), img.width, img.height, img.pixels).has_value());
   const glm::vec2 c = project_px(cam, glm::vec3(0), size);
@@ -174,11 +137,11 @@ TEST_F(ShapeRenderTest, ContourIsADarkRingAtTheSilhouetteOnly) {
   const glm::ivec2 size{400, 400};
   const Camera cam = front_camera(size);
   const TriMesh sphere = icosphere(4, 8.0f);
-  ShapeDraw s{1, 1, &sphere, {0.85f, 0.8f, 0.6f, 1.0f}, false};
-  FrameInput in;
+  draw::MeshItem s{1, 1, &sphere, {{0.85f, 0.8f, 0.6f, 1.0f}, false}};
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   const RgbaImage img = render_once(in);
   const glm::vec2 c = project_px(cam, glm::vec3(0), size);
   const float r = sphere_radius_px(cam, 8.0f, size);
@@ -216,14 +179,14 @@ TEST_F(ShapeRenderTest, TransparentShapeLetsThePaperThrough) {
   const glm::ivec2 size{300, 300};
   const Camera cam = front_camera(size);
   const TriMesh sphere = icosphere(4, 8.0f);
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
   const RgbaImage paper = render_once(in);
-  ShapeDraw s{1, 1, &sphere, {0.1f, 0.3f, 0.9f, 1.0f}, false};
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  draw::MeshItem s{1, 1, &sphere, {{0.1f, 0.3f, 0.9f, 1.0f}, false}};
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   const RgbaImage opaque = render_once(in);
-  s.color.a = 0.35f;
+  s.material.color.a = 0.35f;
   const RgbaImage glass = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_shape_transparent.png"), glass.width, glass.height, glass.pixels).has_value());
   const glm::vec2 c = project_px(cam, glm::vec3(0), size) + glm::vec2(10.0f, 10.0f);
@@ -251,14 +214,14 @@ TEST_F(ShapeRenderTest, AWindowMakesTheShapeFullyTransparentLocally) {
   const glm::ivec2 size{300, 300};
   const Camera cam = front_camera(size);
   const TriMesh sphere = icosphere(4, 8.0f);
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
   const RgbaImage paper = render_once(in);
-  ShapeDraw s{1, 1, &sphere, {0.1f, 0.3f, 0.9f, 0.6f}, false};
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  draw::MeshItem s{1, 1, &sphere, {{0.1f, 0.3f, 0.9f, 0.6f}, false}};
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   const RgbaImage whole = render_once(in);
-  s.window = glm::vec4(0.0f, 0.0f, 8.0f, 5.0f);  // on the front of the sphere, facing the camera
+  s.material.window = glm::vec4(0.0f, 0.0f, 8.0f, 5.0f);  // on the front of the sphere, facing the camera
   const RgbaImage open = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_shape_window.png"), open.width, open.height, open.pixels).has_value());
   // At the centre the front wall is gone and only the back wall (16 away from the window's
@@ -268,11 +231,11 @@ TEST_F(ShapeRenderTest, AWindowMakesTheShapeFullyTransparentLocally) {
   const glm::vec2 far = project_px(cam, glm::vec3(0.0f, 7.9f, -1.0f), size);
   EXPECT_LT(glm::length(at(open, far) - at(whole, far)), 0.02f) << "outside the window nothing changes";
   // A window around the whole sphere leaves only the paper.
-  s.window = glm::vec4(0.0f, 0.0f, 0.0f, 20.0f);
+  s.material.window = glm::vec4(0.0f, 0.0f, 0.0f, 20.0f);
   const RgbaImage gone = render_once(in);
   EXPECT_LT(glm::length(at(gone, c) - at(paper, c)), 0.01f);
   // A non-finite window is ignored.
-  s.window = glm::vec4(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 5.0f);
+  s.material.window = glm::vec4(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 5.0f);
   EXPECT_EQ(render_once(in).pixels, whole.pixels);
 }
 
@@ -282,17 +245,17 @@ TEST_F(ShapeRenderTest, NestedShapesShowThroughTheirContainer) {
   const TriMesh vessel = icosphere(4, 12.0f);
   const TriMesh cell = icosphere(3, 3.5f, {0.0f, 0.0f, 2.0f});
   const glm::vec2 c = project_px(cam, glm::vec3(0, 0, 2.0f), size);
-  std::vector<ShapeDraw> shapes = {{1, 1, &vessel, {0.85f, 0.75f, 0.55f, 0.35f}, false},
-                                   {2, 1, &cell, {0.8f, 0.08f, 0.08f, 1.0f}, false}};
-  FrameInput in;
+  std::vector<draw::MeshItem> shapes = {{1, 1, &vessel, {{0.85f, 0.75f, 0.55f, 0.35f}, false}},
+                                   {2, 1, &cell, {{0.8f, 0.08f, 0.08f, 1.0f}, false}}};
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = std::span<const ShapeDraw>(shapes.data(), 1);
+  in.meshes = std::span<const draw::MeshItem>(shapes.data(), 1);
   const RgbaImage vessel_only = render_once(in);
-  in.shapes = shapes;
+  in.meshes = shapes;
   const RgbaImage both = render_once(in);
   ASSERT_TRUE(write_png(artifact("bs_shape_nested.png"), both.width, both.height, both.pixels).has_value());
-  in.shapes = std::span<const ShapeDraw>(shapes.data() + 1, 1);
+  in.meshes = std::span<const draw::MeshItem>(shapes.data() + 1, 1);
   const RgbaImage cell_only = render_once(in);
   const glm::vec3 v = at(vessel_only, c), b = at(both, c), k = at(cell_only, c);
   EXPECT_GT(b.r - b.g, v.r - v.g + 0.15f) << "the red cell should show through the vessel";
@@ -301,14 +264,14 @@ TEST_F(ShapeRenderTest, NestedShapesShowThroughTheirContainer) {
 
   // A transparent cell inside: still visible, still behind the front wall, and the list
   // order does not matter (the layer sort decides).
-  shapes[1].color.a = 0.6f;
-  in.shapes = shapes;
+  shapes[1].material.color.a = 0.6f;
+  in.meshes = shapes;
   const RgbaImage glass_cell = render_once(in);
-  std::vector<ShapeDraw> reversed = {shapes[1], shapes[0]};
-  in.shapes = reversed;
+  std::vector<draw::MeshItem> reversed = {shapes[1], shapes[0]};
+  in.meshes = reversed;
   const RgbaImage glass_cell_reversed = render_once(in);
   EXPECT_EQ(glass_cell.pixels, glass_cell_reversed.pixels);
-  in.shapes = std::span<const ShapeDraw>(shapes.data() + 1, 1);
+  in.meshes = std::span<const draw::MeshItem>(shapes.data() + 1, 1);
   const RgbaImage glass_cell_alone = render_once(in);
   const glm::vec3 g = at(glass_cell, c), ga = at(glass_cell_alone, c);
   EXPECT_GT(g.r - g.g, v.r - v.g + 0.1f);
@@ -322,14 +285,14 @@ TEST_F(ShapeRenderTest, MeshesUploadOnlyWhenTheirRevisionChanges) {
   Camera cam = front_camera(size);
   const TriMesh a = icosphere(3, 6.0f, {-6, 0, 0});
   const TriMesh b = icosphere(2, 4.0f, {7, 0, 0});
-  std::vector<ShapeDraw> shapes = {{10, 1, &a, {0.9f, 0.3f, 0.3f, 0.6f}, false},
-                                   {20, 5, &b, {0.3f, 0.3f, 0.9f, 1.0f}, false}};
+  std::vector<draw::MeshItem> shapes = {{10, 1, &a, {{0.9f, 0.3f, 0.3f, 0.6f}, false}},
+                                   {20, 5, &b, {{0.3f, 0.3f, 0.9f, 1.0f}, false}}};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = shapes;
+  in.meshes = shapes;
   const RgbaImage first = render(r, in);
   EXPECT_EQ(r.stats().shapes.uploads, 2u);
   EXPECT_EQ(r.stats().shapes.resident, 2u);
@@ -352,7 +315,7 @@ TEST_F(ShapeRenderTest, MeshesUploadOnlyWhenTheirRevisionChanges) {
   EXPECT_NE(moved.pixels, first.pixels);
 
   // A colour or highlight change redraws without uploading.
-  shapes[0].highlighted = true;
+  shapes[0].material.highlighted = true;
   render(r, in);
   EXPECT_EQ(r.stats().shapes.uploads, 0u);
   EXPECT_TRUE(r.stats().shapes_rendered);
@@ -363,13 +326,13 @@ TEST_F(ShapeRenderTest, MeshesUploadOnlyWhenTheirRevisionChanges) {
   EXPECT_EQ(r.stats().shapes.uploads, 1u);
 
   // A shape disappears: its buffers go.
-  in.shapes = std::span<const ShapeDraw>(shapes.data(), 1);
+  in.meshes = std::span<const draw::MeshItem>(shapes.data(), 1);
   render(r, in);
   EXPECT_EQ(r.stats().shapes.freed, 1u);
   EXPECT_EQ(r.stats().shapes.resident, 1u);
   EXPECT_EQ(r.stats().shapes.uploads, 0u);
   // It comes back: uploaded again (its buffers were freed).
-  in.shapes = shapes;
+  in.meshes = shapes;
   render(r, in);
   EXPECT_EQ(r.stats().shapes.uploads, 1u);
 
@@ -378,7 +341,7 @@ TEST_F(ShapeRenderTest, MeshesUploadOnlyWhenTheirRevisionChanges) {
   render(r, in);
   EXPECT_FALSE(r.stats().shapes.shapes_drawn);
   EXPECT_EQ(r.stats().shapes.resident, 2u);
-  in.shapes = {};
+  in.meshes = {};
   render(r, in);
   EXPECT_EQ(r.stats().shapes.resident, 0u);
   EXPECT_EQ(r.stats().shapes.freed, 2u);
@@ -387,7 +350,7 @@ TEST_F(ShapeRenderTest, MeshesUploadOnlyWhenTheirRevisionChanges) {
 TEST_F(ShapeRenderTest, BadMeshesHaveADefinedOutcome) {
   const glm::ivec2 size{200, 200};
   const Camera cam = front_camera(size);
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
   const RgbaImage paper = render_once(in);
@@ -401,10 +364,10 @@ TEST_F(ShapeRenderTest, BadMeshesHaveADefinedOutcome) {
   TriMesh ragged = icosphere(1, 6.0f);
   ragged.indices.pop_back();  // not a multiple of 3
   const TriMesh empty;
-  std::vector<ShapeDraw> shapes = {{1, 1, &out_of_range, {1, 0, 0, 1}, false},
-                                   {2, 1, &empty, {1, 0, 0, 1}, false},
-                                   {3, 1, nullptr, {1, 0, 0, 1}, false}};
-  in.shapes = shapes;
+  std::vector<draw::MeshItem> shapes = {{1, 1, &out_of_range, {{1, 0, 0, 1}, false}},
+                                   {2, 1, &empty, {{1, 0, 0, 1}, false}},
+                                   {3, 1, nullptr, {{1, 0, 0, 1}, false}}};
+  in.meshes = shapes;
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   const RgbaImage refused = render(r, in);
@@ -415,8 +378,8 @@ TEST_F(ShapeRenderTest, BadMeshesHaveADefinedOutcome) {
   // Normals recomputed: the same picture, within the difference between exact and
   // area-weighted normals of an icosphere.
   TriMesh with_normals = icosphere(3, 6.0f);
-  ShapeDraw s{4, 1, &with_normals, {0.5f, 0.7f, 0.4f, 1.0f}, false};
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  draw::MeshItem s{4, 1, &with_normals, {{0.5f, 0.7f, 0.4f, 1.0f}, false}};
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   const RgbaImage exact = render_once(in);
   s.mesh = &no_normals;
   const RgbaImage computed = render_once(in);
@@ -424,12 +387,12 @@ TEST_F(ShapeRenderTest, BadMeshesHaveADefinedOutcome) {
   EXPECT_TRUE(cmp.passed) << cmp.message;
 
   // NaN vertex, ragged index list, a degenerate model matrix and a NaN colour: no crash.
-  std::vector<ShapeDraw> odd = {{5, 1, &with_nan, {0.5f, 0.5f, 0.5f, 0.5f}, false},
-                                {6, 1, &ragged, {0.5f, 0.5f, 0.5f, 1.0f}, false},
-                                {7, 1, &with_normals, {0.5f, 0.5f, 0.5f, 1.0f}, false, glm::mat4(0.0f)},
-                                {8, 1, &with_normals, {std::nanf(""), 0.5f, 0.5f, std::nanf("")}, false},
-                                {5, 1, &with_nan, {0.5f, 0.5f, 0.5f, 0.5f}, false}};  // repeated id
-  in.shapes = odd;
+  std::vector<draw::MeshItem> odd = {{5, 1, &with_nan, {{0.5f, 0.5f, 0.5f, 0.5f}, false}},
+                                {6, 1, &ragged, {{0.5f, 0.5f, 0.5f, 1.0f}, false}},
+                                {7, 1, &with_normals, {{0.5f, 0.5f, 0.5f, 1.0f}, false}, glm::mat4(0.0f)},
+                                {8, 1, &with_normals, {{std::nanf(""), 0.5f, 0.5f, std::nanf("")}, false}},
+                                {5, 1, &with_nan, {{0.5f, 0.5f, 0.5f, 0.5f}, false}}};  // repeated id
+  in.meshes = odd;
   render(r, in);
   EXPECT_EQ(r.stats().shapes.duplicates, 1u);
   EXPECT_EQ(r.stats().shapes.shapes_drawn, 2u);  // the flattened and the NaN-alpha shapes skipped
@@ -439,14 +402,14 @@ TEST_F(ShapeRenderTest, InkStaysOnTopOfTheShapes) {
   const glm::ivec2 size{300, 300};
   const Camera cam = front_camera(size);
   const TriMesh sphere = icosphere(4, 8.0f);
-  ShapeDraw s{1, 1, &sphere, {0.9f, 0.9f, 0.9f, 1.0f}, false};
+  draw::MeshItem s{1, 1, &sphere, {{0.9f, 0.9f, 0.9f, 1.0f}, false}};
   Stroke ink;
   ink.width = 0.02f;
   for (int i = 0; i < 40; ++i) ink.samples.push_back({{0.1f + 0.8f * float(i) / 39.0f, 0.5f}, 1.0f, 0.01 * i});
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = std::span<const ShapeDraw>(&s, 1);
+  in.meshes = std::span<const draw::MeshItem>(&s, 1);
   in.ink = std::span<const Stroke>(&ink, 1);
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
@@ -479,12 +442,12 @@ TEST_F(ShapeRenderTest, RegionPreviewTintsPaintAndNotErase) {
   const std::size_t painted = stamps.size();
   auto erase = line_of_stamps({0.8f, 0.4f}, {0.8f, 0.6f}, 0.05f, true);
   stamps.insert(stamps.end(), erase.begin(), erase.end());
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   const RgbaImage paper = render_once(in);
-  in.region_preview = stamps;
-  in.region_aspect = aspect;
-  in.region_color = {0.1f, 0.35f, 0.9f, 0.4f};
+  in.region.stamps = stamps;
+  in.region.aspect = aspect;
+  in.region.color = {0.1f, 0.35f, 0.9f, 0.4f};
   Renderer r;
   ASSERT_TRUE(r.init().has_value());
   const RgbaImage img = render(r, in);
@@ -521,27 +484,27 @@ TEST_F(ShapeRenderTest, RegionPreviewTintsPaintAndNotErase) {
   // Appending stamps draws only them and equals a fresh render.
   auto more = line_of_stamps({0.5f, 0.8f}, {0.9f, 0.8f}, 0.05f);
   stamps.insert(stamps.end(), more.begin(), more.end());
-  in.region_preview = stamps;
+  in.region.stamps = stamps;
   const RgbaImage appended = render(r, in);
   EXPECT_FALSE(r.stats().region.rebuilt);
   EXPECT_EQ(r.stats().region.stamps_drawn, more.size());
   EXPECT_EQ(appended.pixels, render_once(in).pixels);
   // Undoing back to the paint only: redrawn, the erased middle is tinted again.
-  in.region_preview = std::span<const BrushStamp>(stamps.data(), painted);
+  in.region.stamps = std::span<const BrushStamp>(stamps.data(), painted);
   const RgbaImage undone = render(r, in);
   EXPECT_TRUE(r.stats().region.rebuilt);
   const glm::vec3 m = at(undone, px({0.8f, 0.5f})), mp = at(paper, px({0.8f, 0.5f}));
   EXPECT_GT(m.b - m.r, mp.b - mp.r + 0.2f);
   // Gone when the region is committed (empty), and a new region does not show the old.
-  in.region_preview = {};
+  in.region.stamps = {};
   EXPECT_EQ(render(r, in).pixels, paper.pixels);
-  in.region_preview = std::span<const BrushStamp>(more.data(), more.size());
+  in.region.stamps = std::span<const BrushStamp>(more.data(), more.size());
   const RgbaImage fresh_region = render(r, in);
   EXPECT_EQ(at(fresh_region, px({0.4f, 0.5f})), at(paper, px({0.4f, 0.5f})));
   // Bad stamps are skipped.
   std::vector<BrushStamp> bad = {{{std::nanf(""), 0.5f}, 0.1f, false}, {{0.5f, 0.5f}, -1.0f, false},
                                  {{0.5f, 0.5f}, std::numeric_limits<float>::infinity(), false}};
-  in.region_preview = bad;
+  in.region.stamps = bad;
   EXPECT_EQ(render(r, in).pixels, paper.pixels);
 }
 
@@ -561,11 +524,11 @@ TEST_F(ShapeRenderTest, ABigMeshIsDrawnFromItsMotionMeshWhileTheCameraMoves) {
                       float(rng.uniform(-6, 6))};
     cells.push_back(icosphere(3, 3.5f, c));  // 1280 triangles
   }
-  std::vector<ShapeDraw> shapes;
-  shapes.push_back({1, 1, &vessel, {0.85f, 0.45f, 0.4f, 0.35f}, false});
+  std::vector<draw::MeshItem> shapes;
+  shapes.push_back({1, 1, &vessel, {{0.85f, 0.45f, 0.4f, 0.35f}, false}});
   for (std::size_t i = 0; i < cells.size(); ++i)
     shapes.push_back({std::uint32_t(10 + i), 1, &cells[i],
-                      i % 3 ? glm::vec4(0.8f, 0.12f, 0.1f, 0.8f) : glm::vec4(0.92f, 0.9f, 0.85f, 0.7f), false});
+                      {i % 3 ? glm::vec4(0.8f, 0.12f, 0.1f, 0.8f) : glm::vec4(0.92f, 0.9f, 0.85f, 0.7f), false}});
   Camera cam;
   cam.aspect = 1.6f;
   cam.distance = 150.0f;
@@ -577,10 +540,10 @@ TEST_F(ShapeRenderTest, ABigMeshIsDrawnFromItsMotionMeshWhileTheCameraMoves) {
   OffscreenTarget target;
   ASSERT_TRUE(target.create(size.x, size.y).has_value());
   target.bind();
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = shapes;
+  in.meshes = shapes;
   in.ui = &ui.draw_list();
   r.draw(in);
   glFinish();
@@ -632,15 +595,15 @@ TEST_F(ShapeRenderTest, ShapesFrameIsDeterministic) {
   cam.orbit({0.1f, 0.07f});
   const TriMesh vessel = bent_tube(60, 24, 40.0f, 6.0f);
   const TriMesh cell = icosphere(3, 2.5f, {3, 1, 0});
-  std::vector<ShapeDraw> shapes = {{1, 3, &vessel, {0.85f, 0.45f, 0.4f, 0.4f}, false},
-                                   {2, 1, &cell, {0.9f, 0.9f, 0.85f, 0.8f}, true}};
+  std::vector<draw::MeshItem> shapes = {{1, 3, &vessel, {{0.85f, 0.45f, 0.4f, 0.4f}, false}},
+                                   {2, 1, &cell, {{0.9f, 0.9f, 0.85f, 0.8f}, true}}};
   const std::vector<BrushStamp> stamps = line_of_stamps({0.3f, 0.3f}, {1.1f, 0.7f}, 0.05f);
-  FrameInput in;
+  draw::Frame in;
   in.size = size;
   in.camera = &cam;
-  in.shapes = shapes;
-  in.region_preview = stamps;
-  in.region_aspect = 1.6f;
+  in.meshes = shapes;
+  in.region.stamps = stamps;
+  in.region.aspect = 1.6f;
   const RgbaImage a = render_once(in);
   const RgbaImage b = render_once(in);
   EXPECT_EQ(a.pixels, b.pixels);
