@@ -2,8 +2,9 @@
 // A set of points drawn as flat discs facing the camera, each of its own colour and size
 // (render/point_pass.hpp): membrane-cell kernels, particles, markers. A disc is its colour
 // exactly (no shading, no outline), antialiased at its rim; it is depth tested against
-// opaque meshes, seen through transparent ones, and never hides anything behind it in the
-// depth buffer (it writes no depth).
+// opaque meshes, seen (tinted) through a transparent mesh in front of it and drawn over one
+// behind it (as ribbons are, render/renderer.hpp), and hides nothing through the depth
+// buffer (it writes no depth).
 //
 // Coordinates: positions in the set's own coordinates, taken to world by `to_world`
 // (affine); `size` is the disc's diameter in world units (um), so points shrink with

@@ -46,7 +46,9 @@
 // outermost pixels are partly transparent): moving, the rim blends over the whole still
 // scene behind it; still, over only what was drawn before it (a still fibre or farther
 // mesh behind it is drawn later and fails the depth test there), so there the moving
-// picture is the more faithful one (tests/render/moving_render_test.cpp).
+// picture is the more faithful one (tests/render/moving_render_test.cpp). Tinting a mover
+// by the still membranes in front of it would mean drawing those membranes again over it
+// every frame - on llvmpipe the vessel is most of the 3D pass, the very cost saved here.
 //
 // Camera motion: while the camera moves (its matrices differ from the last 3D frame's),
 // big meshes are drawn from their motion level of detail (ShapeLook); the first frame the
