@@ -8,6 +8,7 @@ set -euo pipefail
 build_pkgs=(build-essential cmake pkg-config
   libsdl2-dev libglm-dev libinput-dev libudev-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libmeshoptimizer-dev
+  libfreetype-dev libharfbuzz-dev libfontconfig-dev fonts-dejavu-core
   libegl-dev libgles-dev libgbm-dev libegl-mesa0 libgl1-mesa-dri libsystemd-dev)
 test_pkgs=(libgtest-dev libgmock-dev googletest xvfb xauth)
 

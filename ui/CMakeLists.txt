@@ -27,8 +27,13 @@ bs_embed_files(BS_UI_EMBEDDED bs::ui::embedded_ui_file ui/embedded_ui.hpp
 add_library(bs_ui
   ui.cpp
   ui_spec.cpp
+  text.cpp
+  glyph_atlas.cpp
+  font_lookup.cpp
+  utf8.cpp
   ${BS_UI_EMBEDDED}
 )
 # Headers are included as "ui/ui.hpp": the include root is the repository root.
 target_include_directories(bs_ui PUBLIC ${BIOSKETCH_SOURCE_DIR})
-target_link_libraries(bs_ui PUBLIC bs_edit bs_draw bs_input bs_sketch bs_core nlohmann_json::nlohmann_json)
+target_link_libraries(bs_ui PUBLIC bs_edit bs_draw bs_input bs_sketch bs_core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::FREETYPE PkgConfig::HARFBUZZ PkgConfig::FONTCONFIG)

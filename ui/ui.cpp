@@ -134,14 +134,52 @@ void Ui::relayout() {
   }
 
   m_fits = height_for(columns) <= avail_h && m_toolbox_max.x <= view.x && m_track_max.x - m_track_min.x > play;
+  layout_hint();
   m_dirty = true;
   set_state(m_state);  // recompute enabled/active flags
   m_dirty = true;
 }
 
+void Ui::set_font(const FontLookup& lookup) {
+  m_font_lookup = lookup;
+  m_text.reset();
+  layout_hint();
+  m_dirty = true;
+}
+
+void Ui::layout_hint() {
+  m_hint = {};
+  if (m_state.hint.empty()) return;
+  if (!m_text) m_text = std::make_unique<TextEngine>(m_font_lookup);
+  if (!m_text->has_font()) return;
+  const float k = m_px_per_mm;
+  const HintSpec& hs = m_layout.hint;
+  const float pad = std::round(hs.padding_mm * k);
+  // Centred on the view and clear of the toolbox on both sides, so it never covers a button.
+  const float clear = m_toolbox_max.x + m_layout.toolbox.margin_mm * k;
+  const float max_text_w = std::max(float(m_view.x) - 2.0f * clear - 2.0f * pad, 20.0f * k);
+  TextStyle style;
+  style.font_px = m_text->font_px_for_cap_height(m_theme.cap_height("hint") * k);
+  style.max_width_px = max_text_w;
+  style.max_line_chars = hs.max_line_chars;
+  style.max_lines = hs.max_lines;
+  style.align = TextAlign::centre;
+  auto text = m_text->layout(m_state.hint, style);
+  if (text->lines.empty() || text->quads.empty()) return;  // nothing visible (e.g. only spaces)
+  const glm::vec2 panel = text->size + glm::vec2(2.0f * pad);
+  m_hint.shown = true;
+  m_hint.min = {std::round(0.5f * (float(m_view.x) - panel.x)), std::round(m_bar_min.y - hs.gap_mm * k - panel.y)};
+  m_hint.max = m_hint.min + panel;
+  m_hint.text_min = m_hint.min + glm::vec2(pad);
+  m_hint.text_max = m_hint.text_min + text->size;
+  m_hint.text = std::move(text);
+}
+
 void Ui::set_state(const UiState& state) {
   const bool same = state == m_state;
+  const bool new_hint = state.hint != m_state.hint;
   if (!same) m_state = state;
+  if (new_hint) layout_hint();
   for (ButtonView& b : m_buttons) {
     const bool is_tool = b.action.starts_with("tool.");
     b.enabled = !is_tool || m_state.implemented_tools.empty() ||
@@ -327,6 +365,21 @@ void Ui::rebuild_draw_list() {
     const float f = std::clamp(*m_state.progress, 0.0f, 1.0f);
     const float y = m_bar_min.y + 0.5f * pad;
     m_draw.lines.push_back({{{x0, y}, {x0 + f * (x1 - x0), y}}, 0.6f * pad, th.color("progress"), false});
+  }
+
+  if (m_hint.shown && m_text) {
+    m_draw.rects.push_back({m_hint.min, m_hint.max, m_layout.hint.corner_mm * k * 1.5f, th.color("hint_panel"),
+                            th.color("panel_border"), border});
+    DrawText text;
+    text.color = th.color("text");
+    text.glyphs.reserve(m_hint.text->quads.size());
+    for (const GlyphQuad& q : m_hint.text->quads)
+      text.glyphs.push_back({m_hint.text_min + q.min, m_hint.text_min + q.max, q.uv_min, q.uv_max});
+    m_draw.texts.push_back(std::move(text));
+  }
+  if (!m_draw.texts.empty()) {
+    const GlyphAtlas& atlas = m_text->atlas();
+    m_draw.atlas = {atlas.pixels().data(), atlas.size(), atlas.revision()};
   }
 }
 

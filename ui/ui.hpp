@@ -1,7 +1,8 @@
 #pragma once
 // Touch widgets of the kiosk: the toolbox on the left (one button per tool, undo / redo /
-// clear, the category picker) and the timeline bar at the bottom (play/pause, a track
-// with time ticks, event markers and the current time marker). GL-free: it turns
+// clear, the category picker), the timeline bar at the bottom (play/pause, a track
+// with time ticks, event markers and the current time marker) and the hint (a line or
+// two of text in a rounded panel centred above the timeline bar). GL-free: it turns
 // pointer events into ActionEvents and produces a DrawList the renderer draws.
 //
 // Everything is laid out from data (ui/layout.json, ui/theme.json, ui/icons.json; see
@@ -17,8 +18,15 @@
 //            disabled (unimplemented) tools swallow the tap and fire nothing.
 //   track:   down and every move fire "timeline.seek" with the time under the finger.
 // Several pointers may be captured at once (multi-touch).
+//   hint:    passive: touches on it go through to the canvas (a hint that comes and goes
+//            must not change where a stroke lands).
+//
+// Text (ui/text.hpp) is laid out by a TextEngine the Ui makes on the first non-empty
+// hint, so a Ui that shows no text never looks for a font. Without a font the hint is
+// not shown at all (no empty panel) and everything else works as before.
 #include <cstdint>
 #include <expected>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +37,7 @@
 #include "edit/tool_table.hpp"
 #include "input/pointer_event.hpp"
 #include "draw/overlay_list.hpp"
+#include "ui/text.hpp"
 #include "ui/ui_spec.hpp"
 
 namespace bs::ui {
@@ -45,7 +54,19 @@ struct UiState {
   std::vector<std::string> implemented_tools;
   // A long computation in progress (meshing, synthesis), shown as a bar; nullopt: none.
   std::optional<float> progress;
+  // A short instruction shown above the timeline ("Start the arrow on a cell"), UTF-8;
+  // empty: none. Wrapped to the layout's max_line_chars (55) and the space beside the
+  // toolbox; past the layout's max_lines (3) it ends in an ellipsis.
+  std::string hint;
   bool operator==(const UiState&) const = default;
+};
+
+// Where the hint is drawn (all zero when none is shown).
+struct HintView {
+  bool shown = false;
+  glm::vec2 min{0.0f}, max{0.0f};            // the panel, px
+  glm::vec2 text_min{0.0f}, text_max{0.0f};  // the text block inside it, px
+  std::shared_ptr<const TextLayout> text;     // its layout (quads relative to text_min)
 };
 
 struct ButtonView {
@@ -74,6 +95,9 @@ public:
   float px_per_mm() const { return m_px_per_mm; }
   // Whether the toolbox and the timeline fit the view without overlapping.
   bool fits() const { return m_fits; }
+  // Where the text engine looks for its font (the default: DejaVu Sans through
+  // fontconfig, then fixed paths); the engine is remade on the next text.
+  void set_font(const FontLookup& lookup);
 
   bool wants(const PointerEvent& e);
   std::optional<ActionEvent> handle(const PointerEvent& e);
@@ -90,6 +114,9 @@ public:
   double time_at(float x_px) const;  // seconds at a track x position
   float x_at(double seconds) const;  // track x position of a time
   double duration() const;
+  const HintView& hint() const { return m_hint; }
+  // The text engine, once a text has been laid out (null before).
+  const TextEngine* text_engine() const { return m_text.get(); }
 
 private:
   enum class Target : std::uint8_t { none, button, play, track, panel };
@@ -101,6 +128,7 @@ private:
   };
 
   void relayout();
+  void layout_hint();
   void rebuild_draw_list();
   Target hit(glm::vec2 px, int& button) const;
   Capture* find_capture(std::int32_t id);
@@ -123,6 +151,9 @@ private:
   glm::vec2 m_toolbox_min{0.0f}, m_toolbox_max{0.0f};
   glm::vec2 m_bar_min{0.0f}, m_bar_max{0.0f};
   glm::vec2 m_track_min{0.0f}, m_track_max{0.0f};
+  HintView m_hint;
+  FontLookup m_font_lookup;
+  std::unique_ptr<TextEngine> m_text;
 
   std::vector<Capture> m_captures;
   DrawList m_draw;

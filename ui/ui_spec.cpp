@@ -115,6 +115,11 @@ float ThemeSpec::line(std::string_view name) const {
   return it == line_mm.end() ? 0.5f : it->second;
 }
 
+float ThemeSpec::cap_height(std::string_view name) const {
+  auto it = cap_height_mm.find(name);
+  return it == cap_height_mm.end() ? 4.0f : it->second;
+}
+
 std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::string_view origin,
                                                     const ToolTable& tools, const ActionRegistry& actions) {
   return guarded<LayoutSpec>(origin, [&] {
@@ -190,6 +195,18 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
     if (l.height_mm < spec.min_touch_mm)
       throw SpecError{lp + ".height_mm", "smaller than min_touch_mm (" + std::to_string(spec.min_touch_mm) + ")"};
     if (l.button_mm > l.height_mm) throw SpecError{lp + ".button_mm", "larger than height_mm"};
+
+    if (doc.contains("hint")) {
+      const json& h = doc["hint"];
+      const std::string hp = "$.hint";
+      if (!h.is_object()) throw SpecError{hp, "expected an object"};
+      HintSpec& t = spec.hint;
+      t.gap_mm = read_mm(h, hp, "gap_mm", t.gap_mm, 0.0f, 100.0f);
+      t.padding_mm = read_mm(h, hp, "padding_mm", t.padding_mm, 0.0f, 50.0f);
+      t.corner_mm = read_mm(h, hp, "corner_mm", t.corner_mm, 0.0f, 50.0f);
+      t.max_line_chars = int(read_mm(h, hp, "max_line_chars", float(t.max_line_chars), 10.0f, 500.0f));
+      t.max_lines = int(read_mm(h, hp, "max_lines", float(t.max_lines), 1.0f, 20.0f));
+    }
     return spec;
   });
 }
@@ -213,6 +230,12 @@ std::expected<ThemeSpec, std::string> parse_theme(std::string_view text, std::st
       if (!lines.is_object()) throw SpecError{"$.line_mm", "expected an object"};
       for (auto it = lines.begin(); it != lines.end(); ++it)
         spec.line_mm[it.key()] = read_mm(lines, "$.line_mm", it.key().c_str(), 0.5f, 0.01f, 20.0f);
+    }
+    if (doc.contains("cap_height_mm")) {
+      const json& caps = doc["cap_height_mm"];
+      if (!caps.is_object()) throw SpecError{"$.cap_height_mm", "expected an object"};
+      for (auto it = caps.begin(); it != caps.end(); ++it)
+        spec.cap_height_mm[it.key()] = read_mm(caps, "$.cap_height_mm", it.key().c_str(), 4.0f, 0.5f, 100.0f);
     }
     return spec;
   });

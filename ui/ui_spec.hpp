@@ -19,14 +19,20 @@
 //                  (the texture tool's colours),
 //     "timeline": { "height_mm", "margin_mm", "padding_mm", "button_mm", "corner_mm",
 //                   "tick_min_spacing_mm", "tick_mm", "marker_mm",
-//                   "default_duration_s" } }
+//                   "default_duration_s" },
+//     "hint": { "gap_mm", "padding_mm", "corner_mm", "max_line_chars", "max_lines" } }
+//     (optional) the hint panel sits gap_mm above the timeline bar; its lines hold at
+//     most max_line_chars characters (the kiosk guideline: 55, DESIGN.md section 5); a
+//     longer hint than max_lines lines ends in an ellipsis
 // theme.json
 //   { "format": "bio-sketch-theme", "version": 1,
-//     "colors": { name: "#rrggbb[aa]", ... }, "line_mm": { name: mm, ... } }
+//     "colors": { name: "#rrggbb[aa]", ... }, "line_mm": { name: mm, ... },
+//     "cap_height_mm": { name: mm, ... } }
 //   colour names: panel panel_border button button_border button_active button_pressed
 //                 button_disabled icon icon_active icon_disabled track tick event_marker
-//                 time_marker progress
+//                 time_marker progress text hint_panel
 //   line names: border icon track tick marker time_marker
+//   cap height names (the height of the text's capital letters): hint
 // icons.json
 //   { "format": "bio-sketch-icons", "version": 1,
 //     "icons": { name: [ {"line": [[x,y],...], "closed": false} | {"circle": [cx,cy,r]} ] } }
@@ -70,18 +76,27 @@ struct TimelineSpec {
   double default_duration_s = 10.0;
 };
 
+struct HintSpec {
+  float gap_mm = 3.0f, padding_mm = 3.0f, corner_mm = 2.5f;
+  int max_line_chars = 55;
+  int max_lines = 3;
+};
+
 struct LayoutSpec {
   float table_width_mm = 531.4f;
   float min_touch_mm = 10.0f;
   ToolboxSpec toolbox;
   TimelineSpec timeline;
+  HintSpec hint;
 };
 
 struct ThemeSpec {
   std::map<std::string, glm::vec4, std::less<>> colors;
   std::map<std::string, float, std::less<>> line_mm;
+  std::map<std::string, float, std::less<>> cap_height_mm;
   glm::vec4 color(std::string_view name) const;  // magenta when missing (visible, not fatal)
   float line(std::string_view name) const;       // 0.5 mm when missing
+  float cap_height(std::string_view name) const;  // 4 mm when missing
 };
 
 struct IconPolyline {

@@ -21,6 +21,8 @@ set(BS_SHADER_FILES
   region_composite.frag
   fibre.vert
   fibre.frag
+  text.vert
+  text.frag
 )
 bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
   ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
@@ -33,6 +35,7 @@ add_library(bs_render
   shape_pass.cpp
   fibre_pass.cpp
   region_preview.cpp
+  text_pass.cpp
   offscreen_target.cpp
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}

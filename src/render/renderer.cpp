@@ -93,6 +93,7 @@ std::expected<void, std::string> Renderer::init() {
   if (auto r = m_shapes.init(); !r) return std::unexpected(r.error());
   if (auto r = m_fibres.init(); !r) return std::unexpected(r.error());
   if (auto r = m_region.init(); !r) return std::unexpected(r.error());
+  if (auto r = m_text.init(); !r) return std::unexpected(r.error());
   m_paper_size = m_paper.uniform("u_size");
   m_paper_seed = m_paper.uniform("u_seed");
   m_blit_texture = m_blit.uniform("u_texture");
@@ -466,6 +467,7 @@ void Renderer::draw(const FrameInput& in) {
       glBindVertexArray(0);
     }
     draw_mesh(m_ui_line_buf, view);
+    m_text.draw(*in.ui, view);
   }
   glDisable(GL_BLEND);
   glUseProgram(0);

@@ -53,6 +53,7 @@
 #include "render/ink_batch.hpp"
 #include "render/region_preview.hpp"
 #include "render/shape_pass.hpp"
+#include "render/text_pass.hpp"
 #include "sketch/brush_region.hpp"
 #include "sketch/stroke.hpp"
 #include "draw/overlay_list.hpp"
@@ -181,6 +182,7 @@ private:
   ShapePass m_shapes;
   FibrePass m_fibres;
   RegionPreview m_region;
+  TextPass m_text;  // the UI's texts, over its rects and lines
 
   InkBatch m_batch;
   MeshBuffers m_ink_buf, m_live_buf, m_ui_line_buf;

@@ -21,6 +21,7 @@
 #include "mesh/tri_mesh.hpp"
 #include "render/fibre_pass.hpp"
 #include "render/png_io.hpp"
+#include "golden.hpp"
 #include "render_fixture.hpp"
 #include "model/camera.hpp"
 #include "synth/depth_lift.hpp"
@@ -28,7 +29,6 @@
 namespace bs {
 namespace {
 using namespace test_render;
-namespace fs = std::filesystem;
 
 constexpr float kH = 20.0f;  // depth period of the test fields
 const glm::ivec2 kSize{320, 240};
@@ -120,28 +120,6 @@ FrameInput fibre_frame(const Camera& cam, const FibreDraw& f, glm::ivec2 size = 
   in.camera = &cam;
   in.fibres = std::span<const FibreDraw>(&f, 1);
   return in;
-}
-
-fs::path golden_path(const std::string& name) { return fs::path(BIOSKETCH_RENDER_GOLDEN_DIR) / (name + ".png"); }
-
-void check_golden(const std::string& name, const RgbaImage& img) {
-  ASSERT_TRUE(write_png(artifact("bs_" + name + ".png"), img.width, img.height, img.pixels).has_value());
-  const fs::path golden = golden_path(name);
-  if (const char* u = std::getenv("BIOSKETCH_UPDATE_GOLDEN"); u && std::string(u) == "1") {
-    ASSERT_TRUE(write_png(golden, img.width, img.height, img.pixels).has_value());
-    GTEST_SKIP() << "golden updated: " << golden;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << "no golden " << golden << " (run with BIOSKETCH_UPDATE_GOLDEN=1)";
-  auto expected = load_png(golden);
-  ASSERT_TRUE(expected.has_value()) << expected.error();
-  test::ImageCompareSettings s;
-  // Same Mesa, same pixels; the tolerance absorbs rasteriser rounding across Mesa versions.
-  s.channel_threshold = 10;
-  s.max_differing_fraction = 0.002;
-  s.max_mean_abs_error = 0.5;
-  s.diff_path = artifact("bs_" + name + ".diff.png");
-  const auto res = test::compare_images(img, *expected, s);
-  EXPECT_TRUE(res.passed) << name << ": " << res.message << " (diff image: " << s.diff_path << ")";
 }
 
 // A UV sphere, CCW seen from outside, for the occlusion tests.

@@ -384,5 +384,151 @@ TEST_F(UiFiles, ALoadedLayoutReplacesTheButtons) {
   EXPECT_EQ(a->value, "skin");
 }
 
+// The hint: a rounded panel centred above the timeline bar with the text in the theme's
+// colour, lines of at most 55 characters, clear of the toolbox, passive to touch.
+TEST(UiHint, APanelAboveTheTimelineHoldsTheWrappedText) {
+  for (const glm::ivec2 view : {glm::ivec2{1280, 800}, glm::ivec2{1920, 1080}, glm::ivec2{800, 1280}}) {
+    Ui ui;
+    ui.layout(view);
+    const std::size_t rects_without = ui.draw_list().rects.size();
+    UiState st;
+    st.hint = "Start the arrow on a cell, then draw where it should go; lift the pen to finish the arrow.";
+    ui.set_state(st);
+    const HintView& h = ui.hint();
+    ASSERT_TRUE(h.shown) << "no font? install fonts-dejavu-core";
+    ASSERT_NE(h.text, nullptr);
+    // Above the bar, centred, inside the view, not over the toolbox.
+    EXPECT_LT(h.max.y, ui.track_min().y);
+    EXPECT_GT(h.max.y, ui.track_min().y - 10.0f * ui.px_per_mm());
+    EXPECT_NEAR(0.5f * (h.min.x + h.max.x), 0.5f * float(view.x), 1.0f);
+    EXPECT_GE(h.min.x, 0.0f);
+    EXPECT_LE(h.max.x, float(view.x));
+    for (const ButtonView& b : ui.buttons()) EXPECT_FALSE(overlap(h.min, h.max, b.min, b.max)) << b.action;
+    EXPECT_GE(h.text_min.x, h.min.x);
+    EXPECT_LE(h.text_max.x, h.max.x);
+    EXPECT_GE(h.text_min.y, h.min.y);
+    EXPECT_LE(h.text_max.y, h.max.y);
+    // 88 characters: two lines of at most 55 (the kiosk guideline).
+    ASSERT_GE(h.text->lines.size(), 2u);
+    for (const TextLine& l : h.text->lines) EXPECT_LE(l.chars, 55);
+    // Readable: capitals about 4 mm tall at the table's metric.
+    const float cap_px = 4.0f * ui.px_per_mm();
+    EXPECT_NEAR(float(h.text->font_px) * 0.729f, cap_px, 0.8f);
+
+    const DrawList& d = ui.draw_list();
+    ASSERT_EQ(d.rects.size(), rects_without + 1);
+    EXPECT_EQ(d.rects.back().min, h.min);
+    EXPECT_EQ(d.rects.back().fill, builtin_theme().color("hint_panel"));
+    ASSERT_EQ(d.texts.size(), 1u);
+    EXPECT_EQ(d.texts[0].color, builtin_theme().color("text"));
+    EXPECT_EQ(d.texts[0].glyphs.size(), h.text->quads.size());
+    for (const DrawGlyph& g : d.texts[0].glyphs) {
+      EXPECT_GE(g.min.x, h.min.x);
+      EXPECT_LE(g.max.x, h.max.x);
+      EXPECT_GE(g.min.y, h.min.y);
+      EXPECT_LE(g.max.y, h.max.y);
+      EXPECT_EQ(g.min, glm::round(g.min)) << "glyphs sit on whole pixels";
+    }
+    ASSERT_NE(d.atlas.pixels, nullptr);
+    EXPECT_EQ(d.atlas.size, ui.text_engine()->atlas().size());
+    EXPECT_EQ(d.atlas.revision, ui.text_engine()->atlas().revision());
+
+    // Passive: a touch on the hint is the canvas's.
+    EXPECT_FALSE(ui.wants(ev(3, PointerPhase::down, 0.5f * (h.min + h.max), view)));
+  }
+}
+
+TEST(UiHint, NoHintDrawsExactlyWhatTheUiDrewBefore) {
+  const glm::ivec2 view{1280, 800};
+  Ui plain;
+  plain.layout(view);
+  Ui hinted;
+  hinted.layout(view);
+  UiState st;
+  st.hint = "Tap a shape to fill it";
+  hinted.set_state(st);
+  EXPECT_TRUE(hinted.hint().shown);
+  st.hint.clear();
+  hinted.set_state(st);
+  EXPECT_FALSE(hinted.hint().shown);
+  const DrawList& a = plain.draw_list();
+  const DrawList& b = hinted.draw_list();
+  EXPECT_TRUE(b.texts.empty());
+  EXPECT_EQ(b.atlas.pixels, nullptr);
+  ASSERT_EQ(a.rects.size(), b.rects.size());
+  for (std::size_t i = 0; i < a.rects.size(); ++i) EXPECT_EQ(a.rects[i].min, b.rects[i].min);
+  EXPECT_EQ(a.lines.size(), b.lines.size());
+  // A Ui that never showed text never made a text engine (never looked for a font).
+  EXPECT_EQ(plain.text_engine(), nullptr);
+}
+
+TEST(UiHint, AStillHintCostsNoShapingWhenTheDrawListIsRebuilt) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  UiState st;
+  st.hint = "Paint a region, then lift the pen";
+  ui.set_state(st);
+  ui.draw_list();
+  ASSERT_NE(ui.text_engine(), nullptr);
+  const std::size_t made = ui.text_engine()->stats().layouts_made;
+  const std::uint64_t atlas = ui.draw_list().atlas.revision;
+  for (int i = 1; i <= 20; ++i) {  // playback: the time marker moves every frame
+    st.time = 0.05 * i;
+    ui.set_state(st);
+    EXPECT_EQ(ui.draw_list().texts.size(), 1u);
+  }
+  EXPECT_EQ(ui.text_engine()->stats().layouts_made, made);
+  EXPECT_EQ(ui.draw_list().atlas.revision, atlas);
+  // A resize lays the hint out again (the width beside the toolbox changed)...
+  ui.layout({1000, 700});
+  EXPECT_TRUE(ui.hint().shown);
+  EXPECT_NEAR(0.5f * (ui.hint().min.x + ui.hint().max.x), 500.0f, 1.0f);
+}
+
+TEST(UiHint, WithoutAFontTheUiWorksAndShowsNoHint) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  FontLookup missing;
+  missing.use_fontconfig = false;
+  missing.fallback_paths = {"/nonexistent/bio-sketch/NoSuchFont.ttf"};
+  ui.set_font(missing);
+  ui.layout(view);
+  const std::size_t rects = ui.draw_list().rects.size();
+  UiState st;
+  st.hint = "Start the arrow on a cell";
+  st.active_tool = "tool.ink";
+  ui.set_state(st);
+  EXPECT_FALSE(ui.hint().shown);
+  const DrawList& d = ui.draw_list();
+  EXPECT_TRUE(d.texts.empty());
+  EXPECT_EQ(d.rects.size(), rects);  // no empty panel either
+  // Everything else still works.
+  const auto a = tap(ui, centre(ui.buttons()[0]), view);
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->name, ui.buttons()[0].action);
+}
+
+TEST(UiHint, BadHintTextIsShownNotFatal) {
+  const glm::ivec2 view{1280, 800};
+  Ui ui;
+  ui.layout(view);
+  UiState st;
+  for (const std::string& text : {std::string("\xFF\xFE bad \xC3"), std::string(5000, 'x'), std::string("   "),
+                                 std::string("a\n\n\nb"), std::string(1, '\0')}) {
+    st.hint = text;
+    ui.set_state(st);
+    const DrawList& d = ui.draw_list();
+    if (ui.hint().shown) {
+      EXPECT_LE(ui.hint().max.x, float(view.x));
+      EXPECT_LE(ui.hint().text->lines.size(), 3u);  // a runaway hint ends in an ellipsis
+      EXPECT_GT(ui.hint().min.y, 0.0f);
+      for (const DrawGlyph& g : d.texts.at(0).glyphs) ASSERT_TRUE(std::isfinite(g.min.x) && std::isfinite(g.min.y));
+    } else {
+      EXPECT_TRUE(d.texts.empty());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bs::ui
