@@ -17,9 +17,9 @@
 //   button:  the action fires on `up` inside the same button (slide off to abort);
 //            disabled (unimplemented) tools swallow the tap and fire nothing.
 //   track:   down and every move fire "timeline.seek" with the time under the finger.
-// Several pointers may be captured at once (multi-touch).
 //   hint:    passive: touches on it go through to the canvas (a hint that comes and goes
 //            must not change where a stroke lands).
+// Several pointers may be captured at once (multi-touch).
 //
 // Text (ui/text.hpp) is laid out by a TextEngine the Ui makes on the first non-empty
 // hint, so a Ui that shows no text never looks for a font. Without a font the hint is

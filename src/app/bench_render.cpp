@@ -10,10 +10,13 @@
 #include "edit/action_vocabulary.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
+#include "ui/text.hpp"
 
 namespace bs::app {
 
 namespace {
+
+constexpr const char* kBenchHint = "Start the arrow on a cell, then draw it to the place it points to";
 
 // Everything a headless frame needs, alive for as long as the timed body.
 struct HeadlessCanvas {
@@ -76,6 +79,42 @@ void register_render_steps(bench::Registry& registry) {
                     c->session->editor().apply(ActionEvent{"camera.zoom", "1.05", 0});
                     draw_session(c->renderer, *c->session, c->size);
                     glFinish();
+                  });
+                },
+                30});
+  registry.add({"canvas frame 1280x800 (ink, hint)",
+                "the canvas frame above with a two-line hint above the timeline (its panel and 51 glyphs in the "
+                "text pass); draw + glFinish on llvmpipe",
+                [] {
+                  auto c = make_canvas({1280, 800}, content_path("traces/demo.json"));
+                  ui::UiState st = c->session->ui().state();
+                  st.hint = kBenchHint;
+                  c->session->ui().set_state(st);
+                  return std::function<void()>([c] {
+                    draw_session(c->renderer, *c->session, c->size);
+                    glFinish();
+                  });
+                },
+                30});
+  // GL-free, but part of the UI's frame: what a new hint costs the frame it appears in.
+  registry.add({"hint text layout",
+                "shaping (HarfBuzz) and line breaking of a 67-character hint at the UI's size at 1280 px "
+                "(13 px em), 55 characters a line; a new text every run (a cache miss), glyphs already in the atlas",
+                [] {
+                  auto engine = std::make_shared<ui::TextEngine>();
+                  if (!engine->has_font()) throw std::runtime_error("no font (install fonts-dejavu-core)");
+                  ui::TextStyle style;
+                  style.font_px = 13;
+                  style.max_width_px = 900.0f;
+                  style.max_line_chars = 55;
+                  style.align = ui::TextAlign::centre;
+                  engine->layout(std::string(kBenchHint) + " 0123456789", style);  // every glyph rasterised
+                  auto run = std::make_shared<int>(0);
+                  return std::function<void()>([engine, style, run] {
+                    std::string text = kBenchHint;
+                    text += ' ';
+                    text += std::to_string((*run)++);
+                    if (engine->layout(text, style)->quads.empty()) throw std::runtime_error("no glyphs");
                   });
                 },
                 30});

@@ -48,7 +48,7 @@ ui::UiState hint_state(const std::string& hint) {
 TEST_F(RenderTest, AHintIsDarkTextInsideItsPanelAndNothingElseChanges) {
   ui::Ui hinted;
   hinted.layout(kView);
-  hinted.set_state(hint_state("Start the arrow on a cell, then draw to where it points"));
+  hinted.set_state(hint_state("Start the arrow on a cell, then draw it to the place it points to"));
   ASSERT_TRUE(hinted.hint().shown) << "no font? install fonts-dejavu-core";
   ui::Ui plain;
   plain.layout(kView);
