@@ -208,17 +208,31 @@ float ThemeSpec::line(std::string_view name) const {
   return it == line_mm.end() ? 0.5f : it->second;
 }
 
+float ThemeSpec::cap_height(std::string_view name) const {
+  auto it = cap_height_mm.find(name);
+  return it == cap_height_mm.end() ? 4.0f : it->second;
+}
+
 std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::string_view origin,
                                                     const ToolTable& tools, const ActionRegistry& actions) {
   return read_spec<LayoutSpec>(text, origin, [&](const JsonCursor& root) {
     check_header(root, "bio-sketch-layout");
-    root.allow_only({"format", "version", "table_width_mm", "min_touch_mm", "toolbox", "timeline"},
+    root.allow_only({"format", "version", "table_width_mm", "min_touch_mm", "toolbox", "timeline", "hint"},
                     "unknown field for a layout");
     LayoutSpec spec;
     spec.table_width_mm = mm(root, "table_width_mm", spec.table_width_mm, 50.0f, 5000.0f);
     spec.min_touch_mm = mm(root, "min_touch_mm", spec.min_touch_mm, 1.0f, 50.0f);
     spec.toolbox = read_toolbox(root.at("toolbox"), spec.min_touch_mm, tools, actions);
     spec.timeline = read_timeline(root.at("timeline"), spec.min_touch_mm);
+    if (auto h = root.find("hint")) {
+      h->allow_only({"gap_mm", "padding_mm", "corner_mm", "max_line_chars", "max_lines"}, "unknown field for the hint");
+      HintSpec& t = spec.hint;
+      t.gap_mm = mm(*h, "gap_mm", t.gap_mm, 0.0f, 100.0f);
+      t.padding_mm = mm(*h, "padding_mm", t.padding_mm, 0.0f, 50.0f);
+      t.corner_mm = mm(*h, "corner_mm", t.corner_mm, 0.0f, 50.0f);
+      t.max_line_chars = int(mm(*h, "max_line_chars", float(t.max_line_chars), 10.0f, 500.0f));
+      t.max_lines = int(mm(*h, "max_lines", float(t.max_lines), 1.0f, 20.0f));
+    }
     return spec;
   });
 }
@@ -226,7 +240,7 @@ std::expected<LayoutSpec, std::string> parse_layout(std::string_view text, std::
 std::expected<ThemeSpec, std::string> parse_theme(std::string_view text, std::string_view origin) {
   return read_spec<ThemeSpec>(text, origin, [](const JsonCursor& root) {
     check_header(root, "bio-sketch-theme");
-    root.allow_only({"format", "version", "colors", "line_mm"}, "unknown field for a theme");
+    root.allow_only({"format", "version", "colors", "line_mm", "cap_height_mm"}, "unknown field for a theme");
     ThemeSpec spec;
     // Names are open: a theme may carry colours a newer build draws with.
     root.at("colors").for_each_member(
@@ -234,6 +248,9 @@ std::expected<ThemeSpec, std::string> parse_theme(std::string_view text, std::st
     if (auto lines = root.find("line_mm"))
       lines->for_each_member(
           [&](const std::string& name, const JsonCursor& v) { spec.line_mm[name] = v.float_in(0.01f, 20.0f); });
+    if (auto caps = root.find("cap_height_mm"))
+      caps->for_each_member(
+          [&](const std::string& name, const JsonCursor& v) { spec.cap_height_mm[name] = v.float_in(0.5f, 100.0f); });
     return spec;
   });
 }

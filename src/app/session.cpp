@@ -133,6 +133,8 @@ void Session::sync_ui() {
   // The bar spans the story with room to spare, in whole 10 s: markers and the playhead
   // stay on it as the story grows.
   s.duration = 10.0 * std::ceil((last + 2.0) / 10.0);
+  // The editor's latest hint (a tool's or a refused command's), while it lasts.
+  s.hint = now() < m_editor.hint_until() ? m_editor.hint_text() : std::string();
   s.implemented_tools.clear();
   for (const ToolInfo& t : m_editor.tools().rows())
     if (t.available()) s.implemented_tools.push_back("tool." + std::string(t.name));

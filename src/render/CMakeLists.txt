@@ -23,6 +23,8 @@ set(BS_SHADER_FILES
   fibre.frag
   point.vert
   point.frag
+  text.vert
+  text.frag
 )
 bs_embed_files(BS_SHADERS_EMBEDDED bs::embedded_shader render/shader_source.hpp
   ${BIOSKETCH_SOURCE_DIR}/shaders ${BS_SHADER_FILES})
@@ -36,6 +38,7 @@ add_library(bs_render
   fibre_pass.cpp
   point_pass.cpp
   region_preview.cpp
+  text_pass.cpp
   offscreen_target.cpp
   png_io.cpp
   ${BS_SHADERS_EMBEDDED}

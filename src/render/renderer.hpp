@@ -88,6 +88,7 @@
 #include "render/point_pass.hpp"
 #include "render/region_preview.hpp"
 #include "render/shape_pass.hpp"
+#include "render/text_pass.hpp"
 
 namespace bs {
 
@@ -194,6 +195,7 @@ private:
   FibrePass m_fibres;
   PointPass m_points;
   RegionPreview m_region;
+  TextPass m_text;  // the UI's texts, over its rects and lines
 
   InkBatch m_batch;
   MeshBuffers m_ink_buf, m_live_buf, m_ui_line_buf;
