@@ -1,5 +1,6 @@
 add_library(bs_mesh
   polygonizer.cpp
+  cube_topology.cpp
   mesh_measure.cpp
   mesh_topology.cpp
   ray_cast.cpp

@@ -13,6 +13,7 @@
 
 #include "core/log.hpp"
 #include "implicit/scalis_kernel.hpp"
+#include "mesh/cube_topology.hpp"
 
 namespace bs {
 namespace {
@@ -41,76 +42,6 @@ struct EdgeKeyHash {
     return std::size_t(h ^ (h >> 29));
   }
 };
-
-// The 6 Kuhn tetrahedra of a cube, as cube-corner indices (bit 0 = +x, 1 = +y, 2 = +z),
-// each listed with positive orientation.
-struct Tables {
-  std::array<std::array<std::uint8_t, 4>, 6> tets{};
-  // Per tet-local inside mask (bit v = vertex v inside): the triangles as edges (pairs of
-  // tet-local vertices). Two-inside cases store the quad cycle (4 edges) instead.
-  struct Case {
-    std::uint8_t count = 0;   // 0, 3 (one triangle) or 4 (quad)
-    std::array<std::array<std::uint8_t, 2>, 4> edges{};
-  };
-  std::array<Case, 16> cases{};
-
-  Tables() {
-    const int perms[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {1, 0, 2}, {2, 1, 0}};
-    for (int t = 0; t < 6; ++t) {
-      const int a = perms[t][0], b = perms[t][1];
-      std::uint8_t v1 = std::uint8_t(1 << a), v2 = std::uint8_t((1 << a) | (1 << b));
-      // det(e_a, e_a + e_b, e_a + e_b + e_c) = sign of (a, b, c): odd ones get v1, v2 swapped.
-      if (t >= 3) std::swap(v1, v2);
-      tets[t] = {0, v1, v2, 7};
-    }
-    // Even permutations of (0, 1, 2, 3): prefixes pick the orientation-preserving order.
-    std::vector<std::array<int, 4>> even;
-    std::array<int, 4> p{0, 1, 2, 3};
-    do {
-      int inversions = 0;
-      for (int i = 0; i < 4; ++i)
-        for (int j = i + 1; j < 4; ++j) inversions += p[i] > p[j];
-      if (inversions % 2 == 0) even.push_back(p);
-    } while (std::next_permutation(p.begin(), p.end()));
-    for (int mask = 1; mask < 15; ++mask) {
-      const int n = __builtin_popcount(unsigned(mask));
-      Case& c = cases[mask];
-      for (const auto& e : even) {
-        auto in = [&](int v) { return (mask >> v) & 1; };
-        if (n == 1 && in(e[0])) {
-          // Normal away from the lone inside vertex.
-          c.count = 3;
-          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[1])};
-          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
-          c.edges[2] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
-          break;
-        }
-        if (n == 3 && !in(e[0])) {
-          // Normal towards the lone outside vertex: the reversed triangle.
-          c.count = 3;
-          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[1])};
-          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
-          c.edges[2] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
-          break;
-        }
-        if (n == 2 && in(e[0]) && in(e[1])) {
-          // Inside {i, j}, outside {k, l}: the cycle ik, il, jl, jk faces outward.
-          c.count = 4;
-          c.edges[0] = {std::uint8_t(e[0]), std::uint8_t(e[2])};
-          c.edges[1] = {std::uint8_t(e[0]), std::uint8_t(e[3])};
-          c.edges[2] = {std::uint8_t(e[1]), std::uint8_t(e[3])};
-          c.edges[3] = {std::uint8_t(e[1]), std::uint8_t(e[2])};
-          break;
-        }
-      }
-    }
-  }
-};
-
-const Tables& tables() {
-  static const Tables t;
-  return t;
-}
 
 // Root in (0, 1) of the cubic Hermite interpolant of the field along an edge (values
 // f0, f1 and derivatives d0, d1 per edge length): a few Newton steps from the linear
@@ -228,7 +159,7 @@ struct Scratch {
       std::vector<double>(kCorners * kCorners * kCorners, std::numeric_limits<double>::quiet_NaN());
   std::vector<glm::dvec3> grads = std::vector<glm::dvec3>(kCorners * kCorners * kCorners);
   std::vector<std::uint8_t> has_grad = std::vector<std::uint8_t>(kCorners * kCorners * kCorners);
-  std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 7, -1);
+  std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 3, -1);
   std::vector<std::int32_t> used_corners, used_edges;
   std::vector<std::array<int, 3>> leaves;
 };
@@ -379,38 +310,107 @@ private:
       if (f[c] > kIso) mask |= 1u << c;
     }
     if (mask == 0 || mask == 255) return;
-    const Tables& tab = tables();
-    for (const auto& tet : tab.tets) {
-      unsigned tmask = 0;
-      for (int v = 0; v < 4; ++v)
-        if (mask & (1u << tet[v])) tmask |= 1u << v;
-      const Tables::Case& cs = tab.cases[tmask];
-      if (cs.count == 0) continue;
-      std::uint32_t vid[4];
-      for (int e = 0; e < cs.count; ++e)
-        vid[e] = edge_vertex(x, y, z, tet[cs.edges[e][0]], tet[cs.edges[e][1]], f);
-      if (cs.count == 3) {
-        m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[2]});
-      } else {
-        // Split the quad along its shorter diagonal (better triangles; either is manifold).
-        const auto& P = m_out.positions;
-        const float d02 = glm::dot(P[vid[0]] - P[vid[2]], P[vid[0]] - P[vid[2]]);
-        const float d13 = glm::dot(P[vid[1]] - P[vid[3]], P[vid[1]] - P[vid[3]]);
-        if (d02 <= d13) {
-          m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[2], vid[0], vid[2], vid[3]});
-        } else {
-          m_out.indices.insert(m_out.indices.end(), {vid[0], vid[1], vid[3], vid[1], vid[2], vid[3]});
-        }
+    unsigned connect = 0;
+    for (unsigned amb = cube::ambiguous_faces(mask); amb != 0; amb &= amb - 1) {
+      const int face = std::countr_zero(amb);
+      const auto& q = face_corners()[std::size_t(face)];
+      if (cube::face_connects_inside(f[q[0]], f[q[1]], f[q[2]], f[q[3]], kIso)) connect |= 1u << face;
+    }
+    const cube::Loops& loops = cube::loops(mask, connect);
+    for (int l = 0, at = 0; l < loops.count; at += loops.size[std::size_t(l)], ++l) {
+      Polygon poly;
+      poly.n = loops.size[std::size_t(l)];
+      for (int i = 0; i < poly.n; ++i) {
+        poly.edge[i] = loops.edges[std::size_t(at + i)];
+        poly.vid[i] = edge_vertex(x, y, z, poly.edge[i], f);
       }
+      triangulate(poly, x, y, z, f);
     }
   }
 
-  // Vertex on the lattice edge between cube corners ca and cb of cell (x, y, z).
-  std::uint32_t edge_vertex(int x, int y, int z, int ca, int cb, const double* f) {
-    // Kuhn edges always go in a positive direction: the lower corner is the bitwise AND.
-    const int lo_c = ca & cb, dir = ca ^ cb;
+  // One loop of crossings of a cube: its edges (cube::) and vertex ids, in loop order.
+  struct Polygon {
+    int n = 0;
+    int edge[cube::kEdges];
+    std::uint32_t vid[cube::kEdges];
+  };
+
+  // Ear clipping, shortest chord first (loops are small, nearly planar and convex). A
+  // chord between two vertices on one cube face is never drawn (cube_topology.hpp); when
+  // every remaining ear would need one, the rest is fanned around a vertex at its centre.
+  void triangulate(Polygon& p, int x, int y, int z, const double* f) {
+    const auto& P = m_out.positions;
+    while (p.n > 3) {
+      int best = -1;
+      float best_len = std::numeric_limits<float>::max();
+      for (int i = 0; i < p.n; ++i) {
+        const int a = (i + p.n - 1) % p.n, b = (i + 1) % p.n;
+        if (cube::share_face(p.edge[a], p.edge[b])) continue;
+        const glm::vec3 d = P[p.vid[a]] - P[p.vid[b]];
+        const float len = glm::dot(d, d);
+        if (len < best_len) best_len = len, best = i;
+      }
+      if (best < 0) {
+        fan_around_centre(p, x, y, z, f);
+        return;
+      }
+      const int a = (best + p.n - 1) % p.n, b = (best + 1) % p.n;
+      m_out.indices.insert(m_out.indices.end(), {p.vid[a], p.vid[best], p.vid[b]});
+      for (int i = best; i + 1 < p.n; ++i) {
+        p.vid[i] = p.vid[i + 1];
+        p.edge[i] = p.edge[i + 1];
+      }
+      --p.n;
+    }
+    m_out.indices.insert(m_out.indices.end(), {p.vid[0], p.vid[1], p.vid[2]});
+  }
+
+  // A vertex at the mean of the polygon's vertices, with the field's normal there, and a
+  // triangle from it to each polygon edge. Such a vertex is inside the cube, never shared.
+  void fan_around_centre(const Polygon& p, int x, int y, int z, const double* f) {
+    glm::dvec3 c(0.0), mean_normal(0.0);
+    for (int i = 0; i < p.n; ++i) {
+      c += glm::dvec3(m_out.positions[p.vid[i]]);
+      mean_normal += glm::dvec3(m_out.normals[p.vid[i]]);
+    }
+    c /= double(p.n);
+    glm::dvec3 normal = mean_normal;
+    bool clipped = false;
+    for (int k = 0; k < 8; ++k) clipped = clipped || f[k] == kClipped;
+    if (!clipped) {
+      glm::dvec3 grad(0.0);
+      for (std::uint32_t id : m_s.leaf_prims) primitive_value_gradient(m_field.primitives()[id], c, grad);
+      if (glm::length(grad) > 1e-30) normal = -grad;
+    }
+    if (!(glm::length(normal) > 1e-30)) {
+      // Newell's normal of the polygon: its orientation is the surface's.
+      normal = glm::dvec3(0.0);
+      for (int i = 0; i < p.n; ++i)
+        normal += glm::cross(glm::dvec3(m_out.positions[p.vid[i]]), glm::dvec3(m_out.positions[p.vid[(i + 1) % p.n]]));
+    }
+    const std::uint32_t centre = std::uint32_t(m_out.positions.size());
+    m_out.positions.push_back(glm::vec3(c));
+    m_out.normals.push_back(glm::normalize(glm::vec3(normal)));
+    m_out.keys.push_back(EdgeKey{std::int32_t(m_origin[0] + x), std::int32_t(m_origin[1] + y),
+                                 std::int32_t(m_origin[2] + z), std::uint8_t(0)});
+    m_out.shared.push_back(0);
+    for (int i = 0; i < p.n; ++i) m_out.indices.insert(m_out.indices.end(), {centre, p.vid[i], p.vid[(i + 1) % p.n]});
+  }
+
+  static const std::array<std::array<int, 4>, cube::kFaces>& face_corners() {
+    static const std::array<std::array<int, 4>, cube::kFaces> q = [] {
+      std::array<std::array<int, 4>, cube::kFaces> out{};
+      for (int face = 0; face < cube::kFaces; ++face) out[std::size_t(face)] = cube::face_corners(face);
+      return out;
+    }();
+    return q;
+  }
+
+  // Vertex on cube edge `e` (cube_topology.hpp) of cell (x, y, z), corner values f.
+  std::uint32_t edge_vertex(int x, int y, int z, int e, const double* f) {
+    const int lo_c = cube::edge_lower(e), axis = cube::edge_axis(e), dir = 1 << axis;
     const int lx = x + (lo_c & 1), ly = y + ((lo_c >> 1) & 1), lz = z + ((lo_c >> 2) & 1);
-    const int slot_index = corner_index(lx, ly, lz) * 7 + dir - 1;
+    const int slot_index = corner_index(lx, ly, lz) * 3 + axis;
     std::int32_t& slot = m_s.edge_vertex[std::size_t(slot_index)];
     if (slot >= 0) return std::uint32_t(slot);
     m_s.used_edges.push_back(slot_index);
@@ -621,6 +621,10 @@ std::optional<Lattice> make_lattice(const Field& field, const PolygonizeSettings
     return std::nullopt;
   }
   lat.h = h;
+  // A clip face on a lattice plane, up to rounding, cuts there: corners a hair outside it
+  // (6 * float(1/6) > 1) would otherwise count as clipped, and the cut would move a whole
+  // cell inward (the cubes chamfer the rim across the cell).
+  if (!settings.bounds.empty()) lat.clip = settings.bounds.expanded(float(1e-4 * h));
   return lat;
 }
 
