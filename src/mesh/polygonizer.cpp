@@ -43,24 +43,21 @@ struct EdgeKeyHash {
   }
 };
 
-// Root in (0, 1) of the cubic Hermite interpolant of the field along an edge (values
-// f0, f1 and derivatives d0, d1 per edge length): a few Newton steps from the linear
-// guess t, kept inside the bracket that holds the crossing (bisection when Newton leaves it).
-double hermite_root(double f0, double f1, double d0, double d1, double t) {
-  double a = 0.0, b = 1.0;
-  const bool inside0 = f0 > kIso;
-  for (int it = 0; it < 4; ++it) {
-    const double t2 = t * t, t3 = t2 * t;
-    const double h = (2 * t3 - 3 * t2 + 1) * f0 + (t3 - 2 * t2 + t) * d0 + (-2 * t3 + 3 * t2) * f1 +
-                     (t3 - t2) * d1 - kIso;
-    const double dh = (6 * t2 - 6 * t) * f0 + (3 * t2 - 4 * t + 1) * d0 + (-6 * t2 + 6 * t) * f1 +
-                      (3 * t2 - 2 * t) * d1;
-    ((h + kIso > kIso) == inside0 ? a : b) = t;
-    double next = dh != 0.0 ? t - h / dh : 0.5 * (a + b);
-    if (!(next > a && next < b)) next = 0.5 * (a + b);
-    t = next;
+// The crossing on an edge from the linear guess t (values f0, f1 at the ends), given the
+// field fq and its derivative dq (per edge length) at t: one Newton step, kept inside the
+// half of the edge that holds the crossing (the secant there when Newton leaves it).
+double refine_root(double f0, double f1, double t, double fq, double dq) {
+  double a = 0.0, b = 1.0, fa = f0, fb = f1;
+  if ((fq > kIso) == (f0 > kIso)) {
+    a = t;
+    fa = fq;
+  } else {
+    b = t;
+    fb = fq;
   }
-  return std::clamp(t, kEdgeClamp, 1.0 - kEdgeClamp);
+  double next = dq != 0.0 ? t - (fq - kIso) / dq : a - 1.0;
+  if (!(next > a && next < b)) next = fb != fa ? a + (kIso - fa) / (fb - fa) * (b - a) : 0.5 * (a + b);
+  return std::clamp(next, kEdgeClamp, 1.0 - kEdgeClamp);
 }
 
 struct Lattice {
@@ -157,8 +154,6 @@ struct Scratch {
   // after it (clearing all of them per block was a tenth of the meshing time).
   std::vector<double> values =
       std::vector<double>(kCorners * kCorners * kCorners, std::numeric_limits<double>::quiet_NaN());
-  std::vector<glm::dvec3> grads = std::vector<glm::dvec3>(kCorners * kCorners * kCorners);
-  std::vector<std::uint8_t> has_grad = std::vector<std::uint8_t>(kCorners * kCorners * kCorners);
   std::vector<std::int32_t> edge_vertex = std::vector<std::int32_t>(kCorners * kCorners * kCorners * 3, -1);
   std::vector<std::int32_t> used_corners, used_edges;
   std::vector<std::array<int, 3>> leaves;
@@ -190,7 +185,6 @@ public:
       ~Reset() {
         for (std::int32_t c : s.used_corners) {
           s.values[std::size_t(c)] = std::numeric_limits<double>::quiet_NaN();
-          s.has_grad[std::size_t(c)] = 0;
         }
         for (std::int32_t e : s.used_edges) s.edge_vertex[std::size_t(e)] = -1;
         s.used_corners.clear();
@@ -284,22 +278,16 @@ private:
     return o * CornerCache::kPerOwner + f;
   }
 
-  // Field gradient at a (non-clipped) block corner of the current leaf, computed once.
-  const glm::dvec3& gradient(int x, int y, int z) {
-    const int ci = corner_index(x, y, z);
-    glm::dvec3& g = m_s.grads[ci];
-    if (!m_s.has_grad[ci]) {
-      m_s.has_grad[ci] = 1;
-      const glm::dvec3 p = world(x, y, z);
-      const glm::vec3 pf(p);
-      const Primitive* prims = m_field.primitives().data();
-      g = glm::dvec3(0.0);
-      for (std::uint32_t id : m_s.leaf_prims) {
-        const Primitive& prim = prims[id];
-        if (prim.box.contains(pf)) primitive_value_gradient(prim, p, g);
-      }
+  // Field value and gradient (added to `grad`) at a point of the current leaf.
+  double value_gradient(const glm::dvec3& p, glm::dvec3& grad) const {
+    const glm::vec3 pf(p);
+    const Primitive* prims = m_field.primitives().data();
+    double sum = 0.0;
+    for (std::uint32_t id : m_s.leaf_prims) {
+      const Primitive& prim = prims[id];
+      if (prim.box.contains(pf)) sum += primitive_value_gradient(prim, p, grad);
     }
-    return g;
+    return sum;
   }
 
   void cell(int x, int y, int z) {
@@ -379,7 +367,7 @@ private:
     for (int k = 0; k < 8; ++k) clipped = clipped || f[k] == kClipped;
     if (!clipped) {
       glm::dvec3 grad(0.0);
-      for (std::uint32_t id : m_s.leaf_prims) primitive_value_gradient(m_field.primitives()[id], c, grad);
+      value_gradient(c, grad);
       if (glm::length(grad) > 1e-30) normal = -grad;
     }
     if (!(glm::length(normal) > 1e-30)) {
@@ -422,10 +410,12 @@ private:
     glm::dvec3 normal(0.0);
     const bool clip_edge = f0 == kClipped || f1 == kClipped;
     if (!clip_edge) {
-      const glm::dvec3 g0 = gradient(lx, ly, lz);
-      const glm::dvec3 g1 = gradient(lx + (dir & 1), ly + ((dir >> 1) & 1), lz + ((dir >> 2) & 1));
-      if (m_lat.refine) t = hermite_root(f0, f1, glm::dot(g0, p1 - p0), glm::dot(g1, p1 - p0), t);
-      normal = -((1.0 - t) * g0 + t * g1);
+      // One sample at the linear guess gives the normal and a Newton step: half as many
+      // field samples with a gradient as taking them at the edge's ends.
+      glm::dvec3 grad(0.0);
+      const double fq = value_gradient(p0 + t * (p1 - p0), grad);
+      if (m_lat.refine) t = refine_root(f0, f1, t, fq, glm::dot(grad, p1 - p0));
+      normal = -grad;
     } else if ((f0 > kIso) != (f1 > kIso)) {
       // The clip region cuts the surface here. The vertex goes where the edge leaves the
       // clip box (a flat cap, with the clip face's normal), unless the real surface comes
