@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "implicit/primitive_quadrature.hpp"
 #include "implicit/scalis_kernel.hpp"
 
 namespace bs {
@@ -13,16 +14,13 @@ namespace {
 using scalis::kSupport;
 using scalis::kSupport2;
 
+using quadrature::kGaussW;
+using quadrature::kGaussX;
+using quadrature::kMaxPieces;
+using quadrature::kPieceRatio;
+
 const double kSegNorm = scalis::segment_normalisation();
 const double kPointNorm = scalis::point_normalisation();
-
-constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                               0.8611363115940526};
-constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                               0.3478548451374538};
-// A piece of the support interval spans at most this radius ratio.
-constexpr double kPieceRatio = 1.3;
-constexpr int kMaxPieces = 48;
 
 struct Window {
   double t0 = 0.0, t1 = -1.0;
@@ -200,30 +198,51 @@ double primitive_value_gradient(const Primitive& s, const glm::dvec3& p, glm::dv
   return s.weight * kSegNorm * sum;
 }
 
-void primitive_bounds(const Primitive& s, const glm::dvec3& p, double reach, double& lo,
+namespace {
+
+// Squared nearest and farthest distances from q to the box [lo, hi].
+inline void box_distances2(const glm::dvec3& q, const glm::dvec3& lo, const glm::dvec3& hi, double& near2,
+                           double& far2) {
+  near2 = 0.0;
+  far2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double below = lo[k] - q[k], above = q[k] - hi[k];  // at most one is positive
+    const double gap = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+    const double span = below > above ? -above : -below;     // to the farther face
+    near2 += gap * gap;
+    far2 += span * span;
+  }
+}
+
+}  // namespace
+
+void primitive_bounds(const Primitive& s, const glm::dvec3& box_lo, const glm::dvec3& box_hi, double& lo,
                       double& hi) {
-  const glm::dvec3 w = p - s.a;
-  const double w2 = glm::dot(w, w);
   double kmin = 0.0, kmax = 0.0;
   if (s.kind == Primitive::Kind::point) {
-    const double d = std::sqrt(w2);
-    const double near = std::max(0.0, d - reach), far = d + reach;
+    double near2, far2;
+    box_distances2(s.a, box_lo, box_hi, near2, far2);
     const double inv_r2 = 1.0 / (s.ra * s.ra);
-    kmax = kPointNorm * scalis::kernel(near * near * inv_r2);
-    kmin = kPointNorm * scalis::kernel(far * far * inv_r2);
+    kmax = kPointNorm * scalis::kernel(near2 * inv_r2);
+    kmin = kPointNorm * scalis::kernel(far2 * inv_r2);
   } else {
+    // The part of the axis that reaches the box's circumscribed ball (a superset of what
+    // reaches the box).
+    const glm::dvec3 centre = 0.5 * (box_lo + box_hi);
+    const double reach = 0.5 * glm::length(box_hi - box_lo);
+    const glm::dvec3 w = centre - s.a;
+    const double w2 = glm::dot(w, w);
     const double pw = glm::dot(w, s.u);
-    // Points of the ball reach the support of s(t) when |p - s(t)| - reach < R r(t).
     const Window win = support_window(s, pw, w2, reach / kSupport);
     if (win.empty()) return;
     double smin = 0.0, smax = 0.0;
     integrate(s, win, [&](double t, double wq) {
-      const double r = s.ra + s.slope * t;
-      const double inv_r2 = 1.0 / (r * r);
-      const double d = std::sqrt(std::max(0.0, w2 - 2.0 * t * pw + t * t));
-      const double near = std::max(0.0, d - reach), far = d + reach;
-      smax += wq * scalis::kernel(near * near * inv_r2) / r;
-      smin += wq * scalis::kernel(far * far * inv_r2) / r;
+      const double inv_r = 1.0 / (s.ra + s.slope * t);
+      const double inv_r2 = inv_r * inv_r;
+      double near2, far2;
+      box_distances2(s.a + t * s.u, box_lo, box_hi, near2, far2);
+      smax += wq * scalis::kernel(near2 * inv_r2) * inv_r;
+      smin += wq * scalis::kernel(far2 * inv_r2) * inv_r;
     });
     kmax = kSegNorm * smax;
     kmin = kSegNorm * smin;

@@ -49,10 +49,11 @@ struct Primitive {
 double primitive_value(const Primitive& prim, const glm::dvec3& p);
 // Value, and the weighted gradient added to `grad`.
 double primitive_value_gradient(const Primitive& prim, const glm::dvec3& p, glm::dvec3& grad);
-// Adds to [lo, hi] a lower and an upper bound of the weighted contribution over the ball
-// of radius `reach` around p (kernel evaluated at distance |p - s(t)| -/+ reach). The
-// bounds are quadratures too, not exact: callers keep a relative safety margin.
-void primitive_bounds(const Primitive& prim, const glm::dvec3& p, double reach, double& lo,
+// Adds to [lo, hi] a lower and an upper bound of the weighted contribution over the box
+// [box_lo, box_hi] (kernel evaluated at the nearest and the farthest distance from s(t) to
+// the box). The bounds are quadratures too, not exact: callers keep a relative safety
+// margin.
+void primitive_bounds(const Primitive& prim, const glm::dvec3& box_lo, const glm::dvec3& box_hi, double& lo,
                       double& hi);
 
 }  // namespace bs

@@ -1,5 +1,6 @@
 add_library(bs_mesh
   polygonizer.cpp
+  block_mesher.cpp
   cube_topology.cpp
   mesh_measure.cpp
   mesh_topology.cpp

@@ -1,3 +1,3 @@
-add_executable(test_implicit scalis_field_test.cpp)
+add_executable(test_implicit scalis_field_test.cpp primitive_batch_test.cpp)
 target_link_libraries(test_implicit PRIVATE bs_implicit bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_implicit DISCOVERY_TIMEOUT 60)

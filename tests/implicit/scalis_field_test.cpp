@@ -205,18 +205,21 @@ TEST(ScalisField, BvhMatchesBruteForceAndBoundsHold) {
   for (int i = 0; i < 500; ++i) {
     const glm::dvec3 p(rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-3, 3));
     double brute = 0.0, lo = 0.0, hi = 0.0;
-    const double reach = rng.uniform(0.0, 0.5);
+    const glm::dvec3 half(rng.uniform(0.0, 0.5), rng.uniform(0.0, 0.5), rng.uniform(0.0, 0.5));
     for (const Primitive& prim : f.primitives()) {
       brute += primitive_value(prim, p);
-      primitive_bounds(prim, p, reach, lo, hi);
+      primitive_bounds(prim, p - half, p + half, lo, hi);
     }
     EXPECT_NEAR(f.value_d(p), brute, 1e-9);
-    // Any point of the ball lies within the bounds (up to quadrature error).
-    glm::dvec3 dir(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-    const glm::dvec3 q = p + glm::normalize(dir) * reach * rng.uniform();
-    const double v = f.value_d(q);
-    EXPECT_LE(v, hi + 1e-3 * (1 + std::abs(hi)));
-    EXPECT_GE(v, lo - 1e-3 * (1 + std::abs(lo)));
+    // Any point of the box lies within the bounds (up to quadrature error): one inside,
+    // one of its corners (where a segment's contribution peaks or vanishes first).
+    const glm::dvec3 inner = p + half * glm::dvec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const glm::dvec3 corner = p + half * glm::dvec3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    for (const glm::dvec3& q : {inner, corner}) {
+      const double v = f.value_d(q);
+      EXPECT_LE(v, hi + 1e-3 * (1 + std::abs(hi)));
+      EXPECT_GE(v, lo - 1e-3 * (1 + std::abs(lo)));
+    }
   }
 }
 
