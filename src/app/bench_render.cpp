@@ -4,8 +4,10 @@
 
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "app/frame.hpp"
+#include "derive/fill_service.hpp"
 #include "core/paths.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
@@ -40,6 +42,21 @@ std::shared_ptr<HeadlessCanvas> make_canvas(glm::ivec2 size, const std::filesyst
   return c;
 }
 
+// The triangles of the scene's shape meshes, and with each fill clone's copy of its
+// source's mesh (what the frame draws when still; moving frames draw big meshes from
+// their motion level of detail).
+std::string scene_triangles(const Session& session) {
+  const Editor& editor = session.editor();
+  std::size_t shapes = 0, with_clones = 0;
+  for (const Shape& s : editor.document().shapes)
+    if (const TriMesh* m = editor.shape_mesh(s.id)) shapes += m->triangle_count();
+  with_clones = shapes;
+  for (const auto& fill : editor.fill_geometry())
+    for (const CloneInstance& c : fill.clones)
+      if (const TriMesh* m = editor.shape_mesh(c.source)) with_clones += m->triangle_count();
+  return std::to_string(shapes) + " shape triangles, " + std::to_string(with_clones) + " with the clones";
+}
+
 }  // namespace
 
 void register_render_steps(bench::Registry& registry) {
@@ -54,18 +71,20 @@ void register_render_steps(bench::Registry& registry) {
                   });
                 },
                 30});
+  auto triangles = std::make_shared<std::string>();
   registry.add({"case study frame 1280x800 (orbiting)",
                 "one headless frame of the case study (branching vessel, 6 cells, transparency) while the "
                 "camera orbits, so the cached 3D sheet is redrawn every frame; draw + glFinish on llvmpipe",
-                [] {
+                [triangles] {
                   auto c = make_canvas({1280, 800}, content_path("traces/case_study.json"));
+                  *triangles = scene_triangles(*c->session);
                   return std::function<void()>([c] {
                     c->session->editor().apply(ActionEvent{"camera.orbit", "0.002 0", 0});
                     draw_session(c->renderer, *c->session, c->size);
                     glFinish();
                   });
                 },
-                30});
+                30, [triangles] { return *triangles; }});
   registry.add({"fibre field frame 1280x800 (flying)",
                 "one headless frame of the fibre-field demo (a synthesized collagen and elastin field, 3 layers "
                 "in depth) while the camera flies forward through it; draw + glFinish on llvmpipe",

@@ -55,6 +55,7 @@ StepResult run_step(const Step& step, int runs_override) {
   r.p95_ms = quantile(r.ms, 0.95);  // the frame-time goals are stated at p95 (DESIGN §4)
   r.min_ms = *std::min_element(r.ms.begin(), r.ms.end());
   r.max_ms = *std::max_element(r.ms.begin(), r.ms.end());
+  if (step.note) r.note = step.note();
   return r;
 }
 
@@ -62,9 +63,11 @@ void print_text(std::ostream& out, const std::vector<StepResult>& results) {
   out << "step                                 median ms    p25..p75 ms        min..max ms      p95 ms  runs\n";
   for (const auto& r : results) {
     char line[256];
-    std::snprintf(line, sizeof line, "%-36s %9.3f  %8.3f..%-8.3f  %8.3f..%-8.3f %8.3f %4zu\n", r.name.c_str(),
+    std::snprintf(line, sizeof line, "%-36s %9.3f  %8.3f..%-8.3f  %8.3f..%-8.3f %8.3f %4zu", r.name.c_str(),
                   r.median_ms, r.p25_ms, r.p75_ms, r.min_ms, r.max_ms, r.p95_ms, r.ms.size());
     out << line;
+    if (!r.note.empty()) out << "  " << r.note;
+    out << '\n';
   }
 }
 
@@ -75,7 +78,9 @@ void print_json(std::ostream& out, const std::vector<StepResult>& results) {
     if (i) out << ',';
     out << '"' << json_escape(r.name) << "\":{\"median_ms\":" << fmt(r.median_ms) << ",\"runs\":" << r.ms.size()
         << ",\"min_ms\":" << fmt(r.min_ms) << ",\"max_ms\":" << fmt(r.max_ms) << ",\"p25_ms\":" << fmt(r.p25_ms)
-        << ",\"p75_ms\":" << fmt(r.p75_ms) << ",\"p95_ms\":" << fmt(r.p95_ms) << '}';
+        << ",\"p75_ms\":" << fmt(r.p75_ms) << ",\"p95_ms\":" << fmt(r.p95_ms);
+    if (!r.note.empty()) out << ",\"note\":\"" << json_escape(r.note) << '"';
+    out << '}';
   }
   out << "}}\n";
 }

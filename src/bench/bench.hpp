@@ -16,10 +16,14 @@ struct Step {
   // timed body means the figure is the step itself, not file loading.
   std::function<std::function<void()>()> prepare;
   int runs = 9;
+  // Optional: what the runs produced that the times depend on (e.g. "27116 triangles"),
+  // asked for after the last run and printed with the times.
+  std::function<std::string()> note{};
 };
 
 struct StepResult {
   std::string name;
+  std::string note;
   std::vector<double> ms;  // one per run, in run order
   double median_ms = 0, min_ms = 0, max_ms = 0, p25_ms = 0, p75_ms = 0, p95_ms = 0;
 };
@@ -35,7 +39,8 @@ private:
 
 StepResult run_step(const Step& step, int runs_override = 0);
 void print_text(std::ostream& out, const std::vector<StepResult>& results);
-// {"steps":{"NAME":{"median_ms":…,"runs":…,"min_ms":…,"max_ms":…,"p25_ms":…,"p75_ms":…,"p95_ms":…}}}
+// {"steps":{"NAME":{"median_ms":…,"runs":…,"min_ms":…,"max_ms":…,"p25_ms":…,"p75_ms":…,"p95_ms":…}}},
+// with "note":"…" after p95_ms for a step that has one.
 void print_json(std::ostream& out, const std::vector<StepResult>& results);
 
 // The steps that need no GL: registered by every build, the core-only one included.

@@ -1,7 +1,9 @@
 // The GL-free benchmark steps. Each step prepares its bundled input outside the timed body.
 #include "bench/bench.hpp"
 
+#include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "core/paths.hpp"
 #include "core/sim_clock.hpp"
@@ -92,7 +94,8 @@ Shape first_of(const std::vector<Shape>& shapes, ShapeCategory c) {
 
 // Region -> skeleton -> SCALIS field -> mesh for one shape, through a fresh geometry
 // service (so nothing is reused from an earlier run), as the app does after a commit.
-void create_shape(const Shape& shape) {
+// Returns the mesh's triangle count.
+std::size_t create_shape(const Shape& shape) {
   GeometryServiceSettings settings;
   settings.polygonizer_threads = 2;
   GeometryService service(settings);
@@ -100,6 +103,18 @@ void create_shape(const Shape& shape) {
   service.wait_idle();
   service.collect();
   if (!service.mesh(shape.id) || service.mesh(shape.id)->empty()) throw std::runtime_error("no mesh");
+  return service.mesh(shape.id)->triangle_count();
+}
+
+// A shape-creation step that notes the triangles of the mesh it made.
+Step creation_step(std::string name, std::string description, ShapeCategory category, int runs) {
+  auto triangles = std::make_shared<std::size_t>(0);
+  return {std::move(name), std::move(description),
+          [category, triangles] {
+            auto shape = std::make_shared<Shape>(first_of(case_study_shapes(), category));
+            return std::function<void()>([shape, triangles] { *triangles = create_shape(*shape); });
+          },
+          runs, [triangles] { return std::to_string(*triangles) + " triangles"; }};
 }
 
 }  // namespace
@@ -109,19 +124,12 @@ void register_core_steps(Registry& registry) {
                 [] {
                   return std::function<void()>([] { (void)load_bundled("traces/demo.json"); });
                 }});
-  registry.add({"vessel creation",
-                "the case study's branching vessel (3 passes + a branch + a stub painted from a side view): "
-                "skeletons, SCALIS field, mesh",
-                [] {
-                  auto vessel = std::make_shared<Shape>(first_of(case_study_shapes(), ShapeCategory::vessel));
-                  return std::function<void()>([vessel] { create_shape(*vessel); });
-                }});
-  registry.add({"cell creation (per cell)", "one red blood cell of the case study: skeleton, field, mesh",
-                [] {
-                  auto cell = std::make_shared<Shape>(first_of(case_study_shapes(), ShapeCategory::red_cell));
-                  return std::function<void()>([cell] { create_shape(*cell); });
-                },
-                21});
+  registry.add(creation_step("vessel creation",
+                             "the case study's branching vessel (3 passes + a branch + a stub painted from a side "
+                             "view): skeletons, SCALIS field, mesh",
+                             ShapeCategory::vessel, 9));
+  registry.add(creation_step("cell creation (per cell)", "one red blood cell of the case study: skeleton, field, mesh",
+                             ShapeCategory::red_cell, 21));
   registry.add({"3D field of fibres",
                 "the case study's collagen exemplar: 2D synthesis over 4 x 4 frames, 3D lift into depth",
                 [] {

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
 
 #include "core/log.hpp"
 #include "mesh/polygonizer.hpp"
@@ -31,6 +34,7 @@ struct GeometryService::Result {
   std::uint64_t generation = 0;  // of `mesh`
   bool ready = false;
   TriMesh mesh;
+  float cell = 0.0f;             // the cell size `mesh` was made with
   std::size_t meshed_blocks = 0;
   std::atomic<std::uint64_t> finished_generation{0};  // latest job that ended, any outcome
 };
@@ -59,8 +63,48 @@ bool same_parts(const std::vector<ShapePart>& a, const std::vector<ShapePart>& b
   return true;
 }
 
-float target_cell(const Field& f, const GeometryServiceSettings& s) {
-  return shape_cell_size(f, s.cells_per_min_radius, s.max_cells_along_shape);
+LatticeRule lattice_rule(const GeometryServiceSettings& s) {
+  return LatticeRule{s.cells_per_min_radius, s.max_cells_along_shape, s.silhouette_px};
+}
+
+// h_base / sqrt(2)^level.
+float level_cell(float base, int level) { return base * std::pow(0.5f, 0.5f * float(level)); }
+
+// The smallest view level whose cell is at most `need` (2% of slack for rounding).
+int level_for(float base, float need) {
+  const double ratio = double(base) / (1.02 * double(need));
+  if (!(need > 0.0f) || !(ratio > 1.0)) return 0;
+  return int(std::ceil(2.0 * std::log2(ratio)));
+}
+
+// World size of a pixel at the depth of the shape's outline nearest to the camera: the
+// nearest point of its mesh's bounds, plus half its depth or two reference radii if less
+// (an outline lies behind the surface facing the viewer: a painted shape's outline is in
+// its painting plane, where painting_pixel_size measured it; a tube seen end on has its
+// nearest outline about a radius behind its tip), no nearer than the near plane; 0 when
+// the box is out of view.
+float pixel_size_at(const Camera& cam, float viewport_height_px, const AABB& box, float radius) {
+  if (box.empty() || !(viewport_height_px > 0.0f)) return 0.0f;
+  const glm::vec3 eye = cam.eye(), fwd = cam.forward(), right = cam.right(), up = cam.up();
+  const float th = std::tan(0.5f * cam.fov_y), tw = th * cam.aspect;
+  const float near = std::max(0.05f, cam.distance * 0.01f);  // as Camera::projection_matrix
+  float zmin = std::numeric_limits<float>::max(), zmax = -std::numeric_limits<float>::max();
+  bool behind = true, left = true, right_of = true, below = true, above = true;
+  for (int c = 0; c < 8; ++c) {
+    const glm::vec3 p((c & 1) ? box.max.x : box.min.x, (c & 2) ? box.max.y : box.min.y, (c & 4) ? box.max.z : box.min.z);
+    const glm::vec3 d = p - eye;
+    const float z = glm::dot(d, fwd), x = glm::dot(d, right), y = glm::dot(d, up);
+    zmin = std::min(zmin, z);
+    zmax = std::max(zmax, z);
+    behind = behind && z < near;
+    left = left && x < -z * tw;
+    right_of = right_of && x > z * tw;
+    below = below && y < -z * th;
+    above = above && y > z * th;
+  }
+  if (behind || left || right_of || below || above || !std::isfinite(zmin)) return 0.0f;
+  const float outline = zmin + std::min(0.5f * (zmax - zmin), 2.0f * radius);
+  return std::max(outline, near) * 2.0f * th / viewport_height_px;
 }
 
 }  // namespace
@@ -126,14 +170,47 @@ void GeometryService::sync(const std::vector<Shape>& shapes) {
       part_boxes(e.field.get(), i, dirty);
       part_boxes(field.get(), i, dirty);
     }
-    const float h_target = target_cell(field->field, m_settings);
+    e.base_cell = shape_cell_size(field->field, painting_pixel_size(*shape), lattice_rule(m_settings));
+    e.ref_radius = reference_radius(field->field);
+    e.input = *shape;
+    e.field = std::move(field);
+    const float h_target = target_cell(e);
     // A new cell size makes the job start a fresh polygonizer (everything re-meshed).
     if (h_target > 0.0f && !(e.cell_size >= 0.5f * h_target && e.cell_size <= 1.25f * h_target))
       e.cell_size = h_target;
-    e.input = *shape;
-    e.field = std::move(field);
     m_last_rebuilt.push_back(id);
     submit(e, std::move(dirty));
+  }
+}
+
+float GeometryService::target_cell(const Entry& e) const { return level_cell(e.base_cell, e.view_level); }
+
+void GeometryService::set_view(const Camera& camera, float viewport_height_px) {
+  for (auto& [id, e] : m_entries) {
+    if (!e.field || !(e.base_cell > 0.0f) || e.mesh_revision == 0 || e.mesh.empty()) continue;
+    const float px = pixel_size_at(camera, viewport_height_px, e.mesh_bounds, e.ref_radius);
+    if (!(px > 0.0f)) continue;
+    // The level that meets the silhouette target here, and the one that still keeps the
+    // silhouette within a pixel (the acceptance; the target leaves ~25% of pixel size
+    // before that, so small zooms change nothing).
+    const float radius_bound = e.ref_radius / m_settings.cells_per_min_radius;
+    const float target = pixel_cell_size(e.ref_radius, px, m_settings.silhouette_px);
+    const float limit = pixel_cell_size(e.ref_radius, px, std::max(m_settings.silhouette_px, 1.0f));
+    if (!(target > 0.0f) || !(limit > 0.0f)) continue;
+    // The triangle budget, from the current mesh: triangles ~ 1 / h^2.
+    const double tris = double(e.mesh.triangle_count());
+    const double h_min = double(e.mesh_cell) * std::sqrt(tris / double(std::max<std::size_t>(1, m_settings.max_view_triangles)));
+    const int budget = h_min > 0.0 ? int(std::floor(2.0 * std::log2(double(e.base_cell) / h_min) + 1e-6)) : 0;
+    const auto bounded = [&](int level) { return std::clamp(std::min(level, budget), 0, kMaxViewLevel); };
+    const int wanted = bounded(level_for(e.base_cell, std::min(target, radius_bound)));
+    const int needed = bounded(level_for(e.base_cell, std::min(limit, radius_bound)));
+    int next = e.view_level;
+    if (e.view_level < needed) next = wanted;               // closer: finer at once
+    else if (e.view_level > wanted + 1) next = wanted + 1;  // farther: coarser, one level of slack
+    if (next == e.view_level) continue;
+    e.view_level = next;
+    e.cell_size = target_cell(e);
+    submit(e, {});
   }
 }
 
@@ -203,6 +280,7 @@ void GeometryService::submit(Entry& e, std::vector<AABB> dirty) {
     if (gen > result->generation || !result->ready) {
       result->generation = gen;
       result->mesh = std::move(*mesh);
+      result->cell = mesher->poly->cell_size();
       result->meshed_blocks = mesher->poly->last_meshed_blocks();
       result->ready = true;
     }
@@ -218,6 +296,9 @@ bool GeometryService::collect() {
     e.result->ready = false;
     if (e.result->generation != e.generation) continue;  // superseded
     e.mesh = std::move(e.result->mesh);
+    e.mesh_cell = e.result->cell;
+    e.mesh_bounds = AABB{};
+    for (const glm::vec3& p : e.mesh.positions) e.mesh_bounds.grow(p);
     e.result->mesh = TriMesh{};
     e.last_meshed_blocks = e.result->meshed_blocks;
     e.mesh_revision = m_next_mesh_revision++;
@@ -254,6 +335,11 @@ std::uint64_t GeometryService::mesh_revision(std::uint32_t id) const {
 float GeometryService::cell_size(std::uint32_t id) const {
   auto it = m_entries.find(id);
   return it == m_entries.end() ? 0.0f : it->second.cell_size;
+}
+
+int GeometryService::view_level(std::uint32_t id) const {
+  auto it = m_entries.find(id);
+  return it == m_entries.end() ? 0 : it->second.view_level;
 }
 
 std::size_t GeometryService::last_meshed_blocks(std::uint32_t id) const {

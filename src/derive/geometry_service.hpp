@@ -21,13 +21,30 @@
 // cache was last brought up to date are passed on, so a cancelled job loses nothing.
 //
 // Lattice (cell size h) per shape, fixed while it stays adequate, since changing it
-// re-meshes everything: h_target = shape_cell_size(field, cells_per_min_radius,
-// max_cells_along_shape) (derive/shape_geometry.hpp): a thin tube gets ~2 *
-// cells_per_min_radius cells across, a lone needle tip does not set the lattice, and a
-// huge shape costs at most ~max_cells_along_shape cells along its longest axis (the
-// polygonizer's own 512-per-axis cap stays a backstop). The current h is
-// kept while h_target / 2 <= h <= 1.25 h_target (a new thinner part that needs a finer
+// re-meshes everything. The painting rule: h_base = shape_cell_size(field,
+// painting_pixel_size(shape), rule) (derive/shape_geometry.hpp): a thin tube gets ~2 *
+// cells_per_min_radius cells across, a lone needle tip does not set the lattice, a broad
+// shape gets cells small enough that its silhouette stays within silhouette_px pixels of
+// the exact surface at the view it was painted in (1280x800), and a huge shape costs at
+// most ~max_cells_along_shape cells along its longest axis (the polygonizer's own
+// 512-per-axis cap stays a backstop). The lattice is h_base / sqrt(2)^level, where the
+// level (0 unless set_view asked for more) follows the camera. The current h is kept
+// while h_target / 2 <= h <= 1.25 h_target (a new thinner part that needs a finer
 // lattice, or a grown shape that would waste 8x the cells, triggers a full re-mesh).
+//
+// set_view(camera, viewport_height_px): the camera as it is now. For each meshed shape in
+// view, the world size of a pixel where its outline is nearest to the camera (the nearest
+// point of its mesh's bounds plus its reference radius: a painted shape's outline lies in
+// its painting plane, about a radius behind its front; never nearer than the camera's
+// near plane) gives the cell its silhouette needs there (the pixel bound of
+// shape_cell_size, never coarser than the painting rule's radius bound); the level goes
+// up at once, to the one meeting silhouette_px there, when the current one would let the
+// silhouette stray past a pixel (a camera come close), and down only when it is two
+// levels finer than needed (hysteresis: orbiting or a small zoom never re-meshes),
+// never past kMaxViewLevel or past max_view_triangles (estimated from the current mesh:
+// triangles grow as 1 / h^2). A level change re-meshes the shape on a fresh lattice, off
+// the UI thread like any other job. Shapes out of view keep their level. Pure function of
+// the calls' arguments: a replay that calls it at the same steps meshes the same.
 //
 // collect(): swaps in meshes of the latest submitted revision that have finished (older
 // ones are dropped: a mesh always matches some complete revision of its shape); returns
@@ -50,6 +67,7 @@
 #include "core/job_pool.hpp"
 #include "implicit/field.hpp"
 #include "mesh/tri_mesh.hpp"
+#include "model/camera.hpp"
 #include "model/shape.hpp"
 #include "derive/shape_geometry.hpp"
 
@@ -60,7 +78,12 @@ struct GeometryServiceSettings {
   float max_cells_along_shape = 256.0f;
   unsigned polygonizer_threads = 1;     // threads inside one meshing job
   unsigned pool_threads = 1;            // only when the service owns its pool
+  float silhouette_px = kSilhouettePx;  // allowed silhouette deviation, see shape_cell_size
+  std::size_t max_view_triangles = 150000;  // per shape, for set_view's finer lattices
 };
+
+// Each view level halves the cell area (h / sqrt(2)); 6 levels: cells 8x finer.
+inline constexpr int kMaxViewLevel = 6;
 
 class GeometryService {
 public:
@@ -73,6 +96,7 @@ public:
   GeometryService& operator=(const GeometryService&) = delete;
 
   void sync(const std::vector<Shape>& shapes);
+  void set_view(const Camera& camera, float viewport_height_px);
   bool collect();
   void wait_idle();
 
@@ -80,8 +104,9 @@ public:
   const ShapeField* shape_field(std::uint32_t id) const;
   const TriMesh* mesh(std::uint32_t id) const;
   std::uint64_t mesh_revision(std::uint32_t id) const;
-  // The cell size the shape is meshed with (0 when it has none).
+  // The cell size the shape is meshed with (0 when it has none), and its view level.
   float cell_size(std::uint32_t id) const;
+  int view_level(std::uint32_t id) const;
   // Blocks meshed by the shape's latest finished job (the rest were reused).
   std::size_t last_meshed_blocks(std::uint32_t id) const;
   std::vector<std::uint32_t> ids() const;  // ascending
@@ -107,13 +132,19 @@ private:
     std::shared_ptr<Result> result;
     JobControl job;
     std::uint64_t generation = 0;  // of the latest submitted job
-    float cell_size = 0.0f;
+    float cell_size = 0.0f;        // of the latest submitted job
+    float base_cell = 0.0f;        // the painting rule's h
+    float ref_radius = 0.0f;       // reference_radius of the field
+    int view_level = 0;
     TriMesh mesh;
+    float mesh_cell = 0.0f;        // the cell size `mesh` was made with
+    AABB mesh_bounds;              // of `mesh`
     std::uint64_t mesh_revision = 0;
     std::size_t last_meshed_blocks = 0;
   };
 
   void submit(Entry& e, std::vector<AABB> dirty);
+  float target_cell(const Entry& e) const;
 
   std::unique_ptr<JobPool> m_owned_pool;
   JobPool* m_pool;

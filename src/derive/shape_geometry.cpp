@@ -118,7 +118,7 @@ void centre_branch_vertices(Skeleton2D& sk, const BrushRegion& region) {
 
 bool same_part(const ShapePart& a, const ShapePart& b) {
   if (!same_vec(a.frame.origin, b.frame.origin) || !same_vec(a.frame.x_axis, b.frame.x_axis) ||
-      !same_vec(a.frame.y_axis, b.frame.y_axis))
+      !same_vec(a.frame.y_axis, b.frame.y_axis) || a.view_height != b.view_height)
     return false;
   const auto& sa = a.region.stamps();
   const auto& sb = b.region.stamps();
@@ -130,8 +130,7 @@ bool same_part(const ShapePart& a, const ShapePart& b) {
   return true;
 }
 
-float shape_cell_size(const Field& field, float cells_per_radius, float max_cells_along) {
-  if (!field.has_positive()) return 0.0f;
+float reference_radius(const Field& field) {
   std::vector<std::pair<double, double>> rw;  // (radius, weight)
   double total = 0.0;
   for (const Primitive& p : field.primitives()) {
@@ -149,11 +148,45 @@ float shape_cell_size(const Field& field, float cells_per_radius, float max_cell
     r_ref = r;
     if (acc >= 0.1 * total) break;
   }
+  return float(r_ref);
+}
+
+float pixel_cell_size(float radius, float pixel_size, float silhouette_px) {
+  if (!(radius > 0.0f) || !(pixel_size > 0.0f) || !(silhouette_px > 0.0f) || !std::isfinite(radius * pixel_size))
+    return 0.0f;
+  return std::sqrt(silhouette_px / kFacetDepth * radius * pixel_size);
+}
+
+float shape_cell_size(const Field& field, float pixel_size, const LatticeRule& rule) {
+  if (!field.has_positive()) return 0.0f;
+  const float r_ref = reference_radius(field);
+  if (!(r_ref > 0.0f)) return 0.0f;
+  const float cpr = rule.cells_per_radius > 0.0f && std::isfinite(rule.cells_per_radius) ? rule.cells_per_radius
+                                                                                           : kCellsPerRadius;
+  const float along = rule.max_cells_along > 0.0f && std::isfinite(rule.max_cells_along) ? rule.max_cells_along : 256.0f;
+  float h = r_ref / cpr;
+  const float h_px = pixel_cell_size(r_ref, pixel_size, rule.silhouette_px);
+  if (h_px > 0.0f) h = std::min(h, h_px);
   const glm::vec3 ext = field.bounds().size();
   const float longest = std::max({ext.x, ext.y, ext.z});
-  const float cpr = cells_per_radius > 0.0f && std::isfinite(cells_per_radius) ? cells_per_radius : kCellsPerRadius;
-  const float along = max_cells_along > 0.0f && std::isfinite(max_cells_along) ? max_cells_along : 256.0f;
-  return std::max(float(r_ref) / cpr, longest / along);
+  return std::max(h, longest / along);
+}
+
+float painting_pixel_size(const Shape& shape) {
+  float px = 0.0f;
+  for (const ShapePart& part : shape.parts) {
+    float view_height = part.view_height;
+    if (!(view_height > 0.0f) || !std::isfinite(view_height)) {
+      float r = 0.0f;
+      for (const BrushStamp& s : part.region.stamps())
+        if (!s.erase && std::isfinite(s.radius)) r = std::max(r, s.radius);
+      view_height = r / kBrushRadiusViewHeights;
+    }
+    if (!(view_height > 0.0f) || !std::isfinite(view_height)) continue;
+    const float p = view_height / kReferenceViewHeightPx;
+    px = px > 0.0f ? std::min(px, p) : p;
+  }
+  return px;
 }
 
 RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const JobControl& control) {

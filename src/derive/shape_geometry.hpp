@@ -101,21 +101,57 @@ RegionToSkeletonSettings skeleton_settings_for(const BrushRegion& region, const 
 
 bool same_part(const ShapePart& a, const ShapePart& b);
 
-// The polygonizer lattice spacing for a shape's field:
-//   h = max(r_ref / cells_per_radius, longest extent of the field's bounds / max_cells_along)
-// where r_ref is the length-weighted 10th percentile of the radii of the full-weight
-// primitives (a segment weighs its length, at its smaller radius; a point its diameter;
-// the weak free-end cap points are left out). Not the
-// minimum: a painted stroke often ends in a tip a fraction of its radius wide (pressure
-// lifting, the raster's last cells), and that one tip would otherwise set the lattice for
-// the whole shape (5x the triangles for a vessel); the tip is still meshed, closed and
-// manifold, only more coarsely. kCellsPerRadius = 2.8 rather than 3: with an integer
-// ratio, a tube painted along a lattice line (any horizontal stroke in the default view:
-// plane z = 0, axis y = const) has its surface through lattice corners, which the marching
-// tetrahedra turn into slivers with unreliable face normals (measured: 60+ degrees off).
-// 0 for a field with no positive primitive.
-float shape_cell_size(const Field& field, float cells_per_radius = kCellsPerRadius,
-                      float max_cells_along = 256.0f);
+// The polygonizer lattice spacing for a shape's field, from two bounds:
+//   - radius: r_ref / cells_per_radius, where r_ref (reference_radius) is the
+//     length-weighted 10th percentile of the radii of the full-weight primitives (a
+//     segment weighs its length, at its smaller radius; a point its diameter; the weak
+//     free-end cap points are left out). Not the minimum: a painted stroke often ends in a
+//     tip a fraction of its radius wide (pressure lifting, the raster's last cells), and
+//     that one tip would otherwise set the lattice for the whole shape (5x the triangles
+//     for a vessel); the tip is still meshed, closed and manifold, only more coarsely.
+//     kCellsPerRadius = 2.8 rather than 3: with an integer ratio, a tube painted along a
+//     lattice line (any horizontal stroke in the default view: plane z = 0, axis y =
+//     const) has its surface through lattice corners, where the cubes make slivers with
+//     unreliable face normals;
+//   - pixels (when pixel_size > 0, the world size of a pixel where the shape is seen):
+//     sqrt(silhouette_px / kFacetDepth * r_ref * pixel_size). A facet between vertices on
+//     a surface of curvature radius R lies up to kFacetDepth h^2 / R inside it (measured
+//     on painted plates, bands and strokes at 1280x800: 0.2 to 0.29 h^2 / R at the
+//     silhouette), so this keeps the silhouette within silhouette_px pixels of the exact
+//     one. The radius bound alone gives a broad region (a plate painted over half the
+//     view, r ~ 180 px) cells of 64 px: 500 triangles, facets 6 px deep on its outline;
+//     this bound gives it 22 px cells, 4,300 triangles, 0.6 px. It is the finer of the
+//     two for shapes wider than ~20 px in radius at that view.
+// and never finer than the field's longest extent / max_cells_along (bounds the cost of a
+// huge shape; the polygonizer's own 512-per-axis cap stays a backstop). 0 for a field
+// with no positive primitive.
+inline constexpr float kSilhouettePx = 0.8f;
+inline constexpr float kFacetDepth = 0.3f;
+
+struct LatticeRule {
+  float cells_per_radius = kCellsPerRadius;
+  float max_cells_along = 256.0f;
+  float silhouette_px = kSilhouettePx;
+};
+
+float reference_radius(const Field& field);
+float shape_cell_size(const Field& field, float pixel_size = 0.0f, const LatticeRule& rule = {});
+// The pixel bound above alone (0 when either input is not positive).
+float pixel_cell_size(float radius, float pixel_size, float silhouette_px = kSilhouettePx);
+
+// The view a shape was painted in, as the world size of one of its pixels in the plane of
+// its parts, at the reference view height of kReferenceViewHeightPx pixels (the app's
+// 1280x800 window); the smallest over the parts (the most zoomed-in painting sets the
+// detail). From ShapePart::view_height where recorded; else recovered from the part's
+// stamps, whose radius in view heights is the brush's, kBrushRadiusViewHeights at full
+// pressure (edit/tools/brush_tool.hpp: BrushTool::kDefaultBaseRadius; a test keeps the
+// two equal), so the largest paint stamp gives the view height in world units. A lighter
+// touch only makes that estimate smaller, i.e. the mesh finer than needed (a pen held at
+// 0.75 pressure: cells 0.9x, 1.2x the triangles), never coarser. 0 when no part has
+// either.
+inline constexpr float kReferenceViewHeightPx = 800.0f;
+inline constexpr float kBrushRadiusViewHeights = 0.03f;
+float painting_pixel_size(const Shape& shape);
 
 std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl& control,
                                             const ShapeField* previous = nullptr);

@@ -136,7 +136,9 @@ void put_shape(std::string& out, const Shape& s) {
       put(out, stamps[k].radius);
       out += stamps[k].erase ? ",\"erase\":true}" : ",\"erase\":false}";
     }
-    out += "]}}";
+    out += "]},\"view_height\":";
+    put(out, part.view_height);
+    out += "}";
   }
   out += "]}";
 }
@@ -377,7 +379,7 @@ Kind member_kind(Kind parent, const std::string& key) {
                  : Kind::skip;
     case Kind::part:
       if (key == "region") return Kind::region;
-      return key == "frame" ? Kind::value : Kind::skip;
+      return key == "frame" || key == "view_height" ? Kind::value : Kind::skip;
     case Kind::region: return key == "stamps" ? Kind::stamps : Kind::skip;
     case Kind::stamp: return key == "center" || key == "radius" || key == "erase" ? Kind::value : Kind::skip;
     case Kind::fibre:
@@ -700,6 +702,8 @@ private:
       case Kind::part: {
         ShapePart p;
         p.frame = plane_at(member(o, "frame"), "frame");
+        // Optional: files written before it was saved have none (0 = not recorded).
+        if (const auto vh = o.find("view_height"); vh != o.end()) p.view_height = non_negative(*vh, "view_height");
         member(o, "region");
         p.region = std::move(m_region);
         m_region = BrushRegion();

@@ -2,28 +2,34 @@
 // Polygonizer: the iso-surface {value = scalis::kIso} of a Field as a closed, manifold,
 // outward-oriented indexed TriMesh with normals from the field gradient.
 //
-// Method: marching tetrahedra on a lattice of cubes of side h anchored at the world origin
-// (corner (i, j, k) at (i h, j h, k h)), each cube split into the 6 Kuhn tetrahedra around
-// its (0,0,0)-(1,1,1) diagonal. That split is the same in every cube, so neighbouring tets
-// share faces and the piecewise-linear iso-surface is a closed 2-manifold (no ambiguity
-// cases as in marching cubes). A corner is inside iff value > iso (== counts as outside), so
-// no vertex sits exactly on the surface; edge crossings are clamped to [1e-3, 1 - 1e-3] of
-// the edge so no triangle collapses. One vertex per lattice edge crossing (welded across
-// cubes and blocks by the edge key (lower corner, direction)). Corners carry the field
-// value and gradient; a vertex is the root of the cubic Hermite interpolant along its edge
-// (so no extra field sample per vertex), and its normal the interpolated gradient
-// (-grad, normalised: the field decreases outward).
+// Method: marching cubes on a lattice of cubes of side h anchored at the world origin
+// (corner (i, j, k) at (i h, j h, k h)), with a topologically consistent resolution of
+// ambiguous faces (mesh/cube_topology.hpp: the asymptotic decider on the face's four
+// values, the same in both cubes that share it), so the surface is a closed 2-manifold.
+// A corner is inside iff value > iso (== counts as outside), so no vertex sits exactly on
+// the surface; edge crossings are clamped to [1e-3, 1 - 1e-3] of the edge so no triangle
+// collapses. One vertex per crossed lattice edge (welded across cubes and blocks by the
+// edge key (lower corner, axis)): placed by one field sample (value and gradient) at the
+// linear guess and a Newton step along the edge; its normal is -gradient there,
+// normalised (the field decreases outward). A cube's loops of crossings are triangulated
+// by shortest-chord ear clipping; a loop whose chords would lie in a cube face (only
+// possible with an ambiguous face) is fanned around an extra vertex at its centre, so
+// the triangle count is that of plain marching cubes (2 per crossed edge, less 2 per
+// unit of Euler characteristic) plus 2 per such vertex. Why cubes and not the six Kuhn
+// tetrahedra per cube used before: the same surface in a third of the triangles (the
+// case-study vessel: 82,660 -> 27,116 at h = 0.53, what OpenVDB's volumeToMesh and VTK's
+// Flying Edges make), which the GPU draws every frame.
 //
-// Work is organised in blocks of 8^3 cells. Only blocks overlapping the support of a
-// positive primitive are visited; inside a block an octree (8 -> 4 -> 2 cells) discards
-// boxes where interval bounds of the field (kernel at distance -/+ the box's half
-// diagonal, primitive.hpp) prove the field is entirely above or below the iso-value, with
-// a 2% relative margin for quadrature error. Corner values are computed lazily and only
-// in the remaining 2^3-cell leaves; values on block faces are shared between the blocks
-// of a job (a corner's value depends only on the corner, so whichever block computes it
-// publishes the same bits), gradients are computed only at the ends of edges the surface
-// crosses. Blocks are meshed by `threads` threads and assembled in block order, so the
-// output is the same, bit for bit, whatever the thread timing.
+// Work is organised in blocks of 8^3 cells (mesh/block_mesher.hpp). Only blocks
+// overlapping the support of a positive primitive are visited; inside a block an octree
+// (8 -> 4 -> 2 cells) discards boxes where interval bounds of the field prove it entirely
+// above or below the iso-value, with a 2% relative margin for quadrature error. Corner
+// values are computed only in the remaining 2^3-cell leaves, a leaf's at once with the
+// batch evaluation (implicit/primitive_batch.hpp); values on block faces are shared
+// between the blocks of a job (a corner's value depends only on the corner, so whichever
+// block computes it publishes the same bits). Blocks are meshed by `threads` threads and
+// assembled in block order, so the output is the same, bit for bit, whatever the thread
+// timing.
 //
 // Outputs: TriMesh positions/normals (one per vertex), indices (3 per triangle, CCW seen
 // from outside). Empty field (or no positive primitive) -> empty mesh; cancelled -> nullopt.
@@ -53,7 +59,7 @@ struct PolygonizeSettings {
   // Worker threads for blocks (the calling thread is one of them); jobs under 256 blocks
   // run on the calling thread alone.
   unsigned threads = 2;
-  // Cubic Hermite vertex placement from the corner gradients; false = linear interpolation.
+  // Newton step from the linear guess for each vertex; false = linear interpolation.
   bool refine = true;
   JobControl job;
 };

@@ -40,6 +40,11 @@ struct PlaneFrame {
 struct ShapePart {
   PlaneFrame frame;
   BrushRegion region;  // stamps in plane coordinates, world units
+  // The painting view's scale: world units per view height in this plane when the part
+  // was painted (Camera::world_per_view_height at the plane's depth); it sets how finely
+  // the shape is meshed (derive/shape_geometry.hpp, painting_pixel_size). 0 = not
+  // recorded (a scene file from before it was saved): estimated from the stamps then.
+  float view_height = 0.0f;
 };
 
 struct Shape {

@@ -39,6 +39,26 @@ TEST(Bench, JsonHasTheDocumentedShape) {
   EXPECT_NE(s.find("\"runs\":3"), std::string::npos) << s;
 }
 
+TEST(Bench, ANoteIsPrintedWithTheTimes) {
+  Registry reg;
+  int ran = 0;
+  reg.add({"noted", "has a note", [&] { return std::function<void()>([&] { ++ran; }); }, 2,
+           [&] { return std::to_string(ran) + " runs seen"; }});
+  std::ostringstream text, json, err;
+  ASSERT_EQ(main(reg, {"--runs", "2"}, text, err), 0);
+  EXPECT_NE(text.str().find("  3 runs seen\n"), std::string::npos) << text.str();  // warm-up + 2
+  ASSERT_EQ(main(reg, {"--json", "--runs", "2"}, json, err), 0);
+  EXPECT_NE(json.str().find(",\"note\":\"6 runs seen\"}"), std::string::npos) << json.str();
+}
+
+TEST(Bench, ShapeCreationStepsNoteTheirTriangles) {
+  Registry reg;
+  register_core_steps(reg);
+  std::ostringstream out, err;
+  ASSERT_EQ(main(reg, {"--json", "--runs", "1", "--filter", "cell creation"}, out, err), 0);
+  EXPECT_NE(out.str().find(" triangles\"}"), std::string::npos) << out.str();
+}
+
 TEST(Bench, RefusesBadOptions) {
   int prepared = 0, ran = 0;
   auto reg = counting_registry(&prepared, &ran);

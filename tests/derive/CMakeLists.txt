@@ -3,6 +3,7 @@ add_executable(test_shapes
   shape_modelling_test.cpp
   shape_timing_test.cpp
   geometry_service_test.cpp
+  shape_lattice_test.cpp
 )
 target_link_libraries(test_shapes PRIVATE bs_derive bs_edit bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_shapes DISCOVERY_TIMEOUT 60)

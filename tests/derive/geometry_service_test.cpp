@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <vector>
 
@@ -62,9 +63,14 @@ TEST(GeometryService, FieldIsSynchronousMeshArrivesAfterWaitAndCollect) {
   EXPECT_EQ(test::component_count(m), 1u);
   EXPECT_GT(geo.mesh_revision(4), 0u);
   EXPECT_FALSE(geo.collect());  // nothing new
-  // The lattice rule: the band's radius / 2.8 (here the extent bound is looser).
-  EXPECT_NEAR(geo.cell_size(4), 2.0f / kCellsPerRadius, 0.02f);
-  EXPECT_EQ(geo.cell_size(4), shape_cell_size(*geo.field(4)));
+  // The lattice rule: the band's radius / 2.8 or the painting view's pixel bound, the finer
+  // (here the extent bound is looser). Painted as one stroke of its own width, the band's
+  // painting view is 2 / 0.03 units high: 0.083 units a pixel at 800 px, the band 24 px in
+  // radius, just past where the pixel bound takes over (~21 px).
+  EXPECT_EQ(geo.cell_size(4), shape_cell_size(*geo.field(4), painting_pixel_size(doc[0])));
+  EXPECT_NEAR(painting_pixel_size(doc[0]), 2.0f / kBrushRadiusViewHeights / kReferenceViewHeightPx, 1e-6f);
+  EXPECT_NEAR(geo.cell_size(4), std::sqrt(kSilhouettePx / kFacetDepth * 2.0f * painting_pixel_size(doc[0])), 0.02f);
+  EXPECT_LT(geo.cell_size(4), 2.0f / kCellsPerRadius);
   expect_same_mesh(m, full_mesh(*geo.field(4), geo.cell_size(4)));
   EXPECT_EQ(geo.field(99), nullptr);
   EXPECT_EQ(geo.mesh(99), nullptr);
@@ -140,7 +146,9 @@ TEST(GeometryService, ThinnerPartChangesTheLattice) {
   geo.wait_idle();
   geo.collect();
   EXPECT_LT(geo.cell_size(1), 0.5f * coarse);
-  EXPECT_NEAR(geo.cell_size(1), 0.6f / kCellsPerRadius, 0.01f);
+  // The thin part sets both bounds: its radius, and its stamps' painting view.
+  EXPECT_EQ(geo.cell_size(1), shape_cell_size(*geo.field(1), painting_pixel_size(s)));
+  EXPECT_LE(geo.cell_size(1), 0.6f / kCellsPerRadius + 1e-3f);
   expect_same_mesh(*geo.mesh(1), full_mesh(*geo.field(1), geo.cell_size(1)));
 }
 

@@ -81,7 +81,7 @@ TriMesh create(const CommittedRegion& r, const Camera& cam, unsigned threads, Ti
   IncrementalPolygonizer poly([&] {
     PolygonizeSettings ps;
     ps.threads = threads;
-    ps.cell_size = shape_cell_size(sf->field);
+    ps.cell_size = shape_cell_size(sf->field, painting_pixel_size(shape));
     return ps;
   }());
   auto m = poly.update(sf->field, {});

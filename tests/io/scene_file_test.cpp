@@ -101,6 +101,7 @@ public:
           for (std::size_t k = 0; k < x.parts.size(); ++k) {
             const std::string q = p + ".parts[" + std::to_string(k) + "]";
             plane(q + ".frame", x.parts[k].frame, y.parts[k].frame);
+            f(q + ".view_height", x.parts[k].view_height, y.parts[k].view_height);
             const BrushRegion &rx = x.parts[k].region, &ry = y.parts[k].region;
             eq(q + ".region.empty()", rx.empty(), ry.empty());
             eq(q + ".region.dropped_count()", rx.dropped_count(), ry.dropped_count());
@@ -211,6 +212,7 @@ Document rich_document() {
   vessel.revision = 7;
   ShapePart front;
   front.frame.origin = {1.5f, -2.25f, 0.1f};
+  front.view_height = 58.3867f;  // the side part's is not recorded (0)
   for (int i = 0; i < 25; ++i)
     front.region.add_stamp({{i * 3.3f, std::sin(float(i)) * 7.0f}, 4.0f + i * 0.1f, i == 20});
   ShapePart side;
@@ -349,6 +351,21 @@ TEST_F(SceneFiles, UnknownMembersAreIgnored) {
   EXPECT_TRUE(documents_equal(rich_document(), *back));
 }
 
+TEST_F(SceneFiles, PartsWithoutAViewHeightLoadAsNotRecorded) {
+  // Files from before the painting view's scale was saved have none; they load with 0.
+  json j = json::parse(serialize_document(rich_document()));
+  EXPECT_FLOAT_EQ(j["shapes"][2]["parts"][0]["view_height"].get<float>(), 58.3867f);
+  EXPECT_EQ(j["shapes"][2]["parts"][1]["view_height"], 0);
+  for (auto& part : j["shapes"][2]["parts"]) part.erase("view_height");
+  auto back = parse_document(j.dump(), "older.json");
+  ASSERT_TRUE(back.has_value()) << back.error();
+  EXPECT_EQ(back->shapes[2].parts[0].view_height, 0.0f);
+  EXPECT_EQ(back->shapes[2].parts[1].view_height, 0.0f);
+  Document expected = rich_document();
+  expected.shapes[2].parts[0].view_height = 0.0f;
+  EXPECT_TRUE(documents_equal(expected, *back));
+}
+
 TEST(SceneFixture, GoodSceneLoads) {
   auto doc = load_document(kScenes / "good_scene.json");
   ASSERT_TRUE(doc.has_value()) << doc.error();
@@ -469,6 +486,8 @@ const BadCase kBadCases[] = {
     {"zero_radius", [](json& j) { stamp17(j)["radius"] = 0; }, "shapes[2].parts[0].region.stamps[17].radius", "0 is not positive"},
     {"float_range", [](json& j) { stamp17(j)["radius"] = 1e300; }, "shapes[2].parts[0].region.stamps[17].radius", "beyond the range of a float"},
     {"negative_width", [](json& j) { j["ink"][1]["width"] = -0.5; }, "ink[1].width", "-0.5 is negative"},
+    {"negative_view_height", [](json& j) { j["shapes"][2]["parts"][1]["view_height"] = -2; }, "shapes[2].parts[1].view_height", "-2 is negative"},
+    {"view_height_type", [](json& j) { j["shapes"][2]["parts"][0]["view_height"] = "far"; }, "shapes[2].parts[0].view_height", "expected a number"},
     {"negative_ex_width", [](json& j) { j["fibres"][0]["exemplar"]["strokes"][2]["width"] = -1; }, "fibres[0].exemplar.strokes[2].width", "is negative"},
     {"colour", [](json& j) { j["shapes"][2]["color"][3] = 1.5; }, "shapes[2].color[3]", "1.5 is outside [0,1]"},
     {"ink_colour", [](json& j) { j["ink"][0]["color"][0] = -0.1; }, "ink[0].color[0]", "-0.1 is outside [0,1]"},

@@ -1,9 +1,12 @@
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "core/rng.hpp"
+#include "implicit/scalis_kernel.hpp"
 #include "mesh/mesh_measure.hpp"
 #include "mesh/polygonizer.hpp"
 #include "test_shapes.hpp"
@@ -250,6 +253,106 @@ TEST(Polygonizer, CoarseGridStaysManifold) {
   const TriMesh m = mesh_of(f, 0.35f);
   ASSERT_FALSE(m.empty());
   EXPECT_TRUE(test::closed_manifold(m));
+}
+
+// Lattice edges (corner (i, j, k) at (i h, j h, k h)) whose ends lie on either side of the
+// iso-value, counted by sampling every corner of the lattice over the field's bounds:
+// what any marching-cubes method puts a vertex on, found without the polygonizer's
+// octree. A closed marching-cubes surface with one vertex per such edge has
+// 2 (edges - Euler characteristic) triangles, whatever its cube table.
+std::size_t crossed_edges(const Field& f, double h) {
+  const AABB b = f.bounds();
+  const glm::ivec3 lo(glm::floor(glm::dvec3(b.min) / h) - 1.0), hi(glm::ceil(glm::dvec3(b.max) / h) + 1.0);
+  const glm::ivec3 n = hi - lo + 1;
+  std::vector<std::uint8_t> inside(std::size_t(n.x) * n.y * n.z);
+  auto at = [&](int x, int y, int z) -> std::uint8_t& { return inside[(std::size_t(z) * n.y + y) * n.x + x]; };
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x)
+        at(x, y, z) = f.value_d({double(lo.x + x) * h, double(lo.y + y) * h, double(lo.z + z) * h}) > scalis::kIso;
+  std::size_t count = 0;
+  for (int z = 0; z < n.z; ++z)
+    for (int y = 0; y < n.y; ++y)
+      for (int x = 0; x < n.x; ++x) {
+        if (x + 1 < n.x) count += at(x, y, z) != at(x + 1, y, z);
+        if (y + 1 < n.y) count += at(x, y, z) != at(x, y + 1, z);
+        if (z + 1 < n.z) count += at(x, y, z) != at(x, y, z + 1);
+      }
+  return count;
+}
+
+// Many small overlapping blobs, some of them holes, at the lattice's scale: faces whose
+// inside corners are diagonal (ambiguous) and loops that visit both segments of one, on
+// every block face and in every orientation.
+Field foam(std::uint64_t seed, int n) {
+  Field f;
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    const glm::vec3 c(float(rng.uniform(-2, 2)), float(rng.uniform(-2, 2)), float(rng.uniform(-2, 2)));
+    const float r = float(rng.uniform(0.12, 0.45));
+    if (i % 5 == 4) f.add_point(c, r * 1.3f, -0.6f);
+    else if (i % 3 == 0) f.add_segment(c, c + glm::vec3(float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), 0.3f), r, 0.7f * r);
+    else f.add_point(c, r);
+  }
+  return f;
+}
+
+TEST(Polygonizer, TrianglesAreThoseOfPlainMarchingCubes) {
+  struct Case {
+    const char* name;
+    Field field;
+    float cell;
+  };
+  std::vector<Case> cases;
+  {
+    Field f;
+    f.add_point({0.3f, -0.2f, 0.1f}, 1.0f);
+    cases.push_back({"sphere", std::move(f), 0.0f});
+  }
+  {
+    Field f;
+    test::vessel(0.5f).add_to(f);
+    cases.push_back({"vessel", std::move(f), 0.0f});
+  }
+  {
+    Field f;
+    test::ring(2.0f, 0.4f, 16).add_to(f);
+    cases.push_back({"ring", std::move(f), 0.0f});
+  }
+  cases.push_back({"foam", foam(5, 60), 0.11f});
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const float h = c.cell > 0.0f ? c.cell : default_cell_size(c.field);
+    const TriMesh m = mesh_of(c.field, h);
+    ASSERT_TRUE(test::closed_manifold(m));
+    const std::size_t edges = crossed_edges(c.field, h);
+    const long chi = test::euler_characteristic(m);
+    const double plain = 2.0 * (double(edges) - double(chi));
+    // One vertex per crossed edge (plus the rare loop centre), all of them found.
+    EXPECT_GE(m.vertex_count(), edges);
+    EXPECT_LE(double(m.vertex_count()), 1.02 * double(edges));
+    EXPECT_LE(double(m.triangle_count()), 1.1 * plain);
+    EXPECT_GE(double(m.triangle_count()), plain);
+  }
+}
+
+TEST(Polygonizer, AmbiguousFacesStayClosedAndManifold) {
+  // Coarse and fine lattices over several foams: each ambiguous face is decided the same
+  // way by both cubes that share it, so no hole and no edge used by four triangles. (Not
+  // the normals: at a neck between two blobs thinner than a cell, facets can fold across
+  // the field's normal, as any marching cubes does there.)
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Field f = foam(seed, 80);
+    for (float h : {0.07f, 0.13f, 0.21f}) {
+      SCOPED_TRACE(testing::Message() << "seed " << seed << " h " << h);
+      for (unsigned threads : {1u, 2u}) {
+        const TriMesh m = mesh_of(f, h, threads);
+        ASSERT_FALSE(m.empty());
+        EXPECT_TRUE(test::closed_manifold(m));
+        EXPECT_GT(test::component_count(m), 3u);
+      }
+    }
+  }
 }
 
 }  // namespace

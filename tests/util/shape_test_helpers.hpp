@@ -107,7 +107,7 @@ inline TriMesh mesh_shape(const Shape& shape, float cell = 0.0f, ShapeField* fie
   auto sf = build_shape_field(shape, JobControl{});
   if (!sf) return {};
   PolygonizeSettings ps;
-  ps.cell_size = cell > 0.0f ? cell : shape_cell_size(sf->field);
+  ps.cell_size = cell > 0.0f ? cell : shape_cell_size(sf->field, painting_pixel_size(shape));
   auto m = polygonize(sf->field, ps);
   if (field_out) *field_out = std::move(*sf);
   return m ? *m : TriMesh{};
