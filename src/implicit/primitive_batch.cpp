@@ -33,6 +33,7 @@ V pick(M m, V a, V b) { return (V)(((M)a & m) | ((M)b & ~m)); }
 // that started at +0 equals adding the term where m and nothing elsewhere: such a sum is
 // never -0 (round to nearest gives x + -x = +0), and s + +0 = s for every other s.
 V keep(M m, V a) { return (V)((M)a & m); }
+V only(const M* m, V a) { return m ? keep(*m, a) : a; }
 V load2(const double* p, std::size_t i, std::size_t n) { return V{p[i], p[i + 1 < n ? i + 1 : i]}; }
 V sqrt2(V x) {
 #if defined(__SSE2__)
@@ -48,9 +49,23 @@ V copysign2(V mag, V sign) {
   const M bit = M{INT64_MIN, INT64_MIN};
   return (V)(((M)mag & ~bit) | ((M)sign & bit));
 }
-// std::max(a, b) and std::min(a, b) as the standard library writes them.
-V max2(V a, V b) { return pick(a < b, b, a); }
-V min2(V a, V b) { return pick(b < a, b, a); }
+// std::max(a, b) = (a < b) ? b : a and std::min(a, b) = (b < a) ? b : a, NaN and signed
+// zeros included: SSE2's maxpd(x, y) = (x > y) ? x : y and minpd(x, y) = (x < y) ? x : y
+// are exactly that with the operands swapped.
+V max2(V a, V b) {
+#if defined(__SSE2__)
+  return __builtin_ia32_maxpd(b, a);
+#else
+  return pick(a < b, b, a);
+#endif
+}
+V min2(V a, V b) {
+#if defined(__SSE2__)
+  return __builtin_ia32_minpd(b, a);
+#else
+  return pick(b < a, b, a);
+#endif
+}
 
 V kernel2(V y) {
   const V s = 1.0 - y / kSupport2;
@@ -80,8 +95,8 @@ struct Window2 {
     const V q = -(b + copysign2(sq, b));
     const V r1 = q * s.inv_window_a;
     const V r2 = pick(q != 0.0, C / q, r1);
-    const M swap = r1 > r2;
-    const V lo = pick(swap, r2, r1), hi = pick(swap, r1, r2);
+    // if (r1 > r2) swap: lo = (r2 < r1) ? r2 : r1, hi = (r2 < r1) ? r1 : r2.
+    const V lo = min2(r1, r2), hi = max2(r2, r1);
     const V t0 = max2(splat(0.0), lo), t1 = min2(splat(s.length), hi);
     return {t0, t1, some & (t1 > t0)};
   }
@@ -89,8 +104,7 @@ struct Window2 {
   const M some = disc > 0.0;
   const V sq = sqrt2(pick(some, disc, splat(0.0)));
   const V r1 = (-b + sq) / A, r2 = (-b - sq) / A;
-  const M swap = r1 > r2;
-  const V lo = pick(swap, r2, r1), hi = pick(swap, r1, r2);
+  const V lo = min2(r1, r2), hi = max2(r2, r1);  // the sorted roots, as above
   V t0 = splat(0.0), t1 = splat(s.length);
   if (s.support_slope > 0.0) t0 = pick(some, max2(t0, hi), t0);
   else t1 = pick(some, min2(t1, lo), t1);
@@ -103,15 +117,16 @@ bool vector_window(const Primitive& s) { return !(std::abs(s.window_a) < 1e-12);
 
 // integrate() of primitive.cpp on two lanes: body(t, wq, active) for every node of every
 // radius piece; a lane whose window has fewer pieces than the other is inactive in the
-// extra ones (add keep(active, term): its sums must not change there). Lanes with an empty
-// window are left to the caller to drop.
+// extra ones (add only(active, term): its sums must not change there; active is null
+// when both lanes take every node). Lanes with an empty window are left to the caller to
+// drop.
 template <class Body>
 void integrate2(const Primitive& s, const Window2& w, Body&& body) {
-  const auto gauss = [&](V ta, V tb, M active) {
+  const auto gauss = [&](V ta, V tb, const M* active) {
     const V half = 0.5 * (tb - ta), mid = 0.5 * (ta + tb);
     for (int q = 0; q < 4; ++q) body(mid + half * kGaussX[q], half * kGaussW[q], active);
   };
-  const M all = M{-1, -1};
+  const M* all = nullptr;
   if (s.slope == 0.0) {
     gauss(w.t0, w.t1, all);
     return;
@@ -119,6 +134,11 @@ void integrate2(const Primitive& s, const Window2& w, Body&& body) {
   const V r0 = s.ra + s.slope * w.t0;
   const V r1 = s.ra + s.slope * w.t1;
   const V ratio = max2(r0, r1) / max2(min2(r0, r1), splat(1e-300));
+  const M split = w.live & (kPieceRatio < ratio);
+  if (!(split[0] | split[1])) {  // the common case: one piece in both lanes
+    gauss(w.t0, w.t1, all);
+    return;
+  }
   int pieces[2] = {1, 1};
   for (int l = 0; l < 2; ++l) {
     if (!w.live[l]) continue;
@@ -143,7 +163,7 @@ void integrate2(const Primitive& s, const Window2& w, Body&& body) {
     const V next = ri * q;
     const V tb = pick(last, w.t1, (next - s.ra) * inv_slope);
     ri = pick(last, ri, next);
-    gauss(ta, tb, active);
+    gauss(ta, tb, &active);
     ta = tb;
   }
 }
@@ -171,10 +191,10 @@ void add_primitive_values(const Primitive& s, std::size_t n, const double* x, co
       const V pw = wx * s.u.x + wy * s.u.y + wz * s.u.z;
       const Window2 win = window2(s, pw, w2, splat(0.0));
       V acc = splat(0.0);
-      integrate2(s, win, [&](V t, V wq, M active) {
+      integrate2(s, win, [&](V t, V wq, const M* active) {
         const V inv_r = 1.0 / (s.ra + s.slope * t);
         const V d2 = w2 - 2.0 * t * pw + t * t;
-        acc += keep(active, wq * kernel2(d2 * (inv_r * inv_r)) * inv_r);
+        acc += only(active, wq * kernel2(d2 * (inv_r * inv_r)) * inv_r);
       });
       // An empty window returns 0 there (not weight * 0, which is -0 for a hole).
       value = pick(win.live, s.weight * kSegNorm * acc, splat(0.0));
@@ -214,15 +234,15 @@ void add_primitive_value_gradients(const Primitive& s, std::size_t n, const doub
       const V pw = wx * s.u.x + wy * s.u.y + wz * s.u.z;
       const Window2 win = window2(s, pw, w2, splat(0.0));
       V acc = splat(0.0), ax = splat(0.0), ay = splat(0.0), az = splat(0.0);
-      integrate2(s, win, [&](V t, V wq, M active) {
+      integrate2(s, win, [&](V t, V wq, const M* active) {
         const V inv_r = 1.0 / (s.ra + s.slope * t);
         const V inv_r2 = inv_r * inv_r;
         const V d2 = w2 - 2.0 * t * pw + t * t;
         const V yk = d2 * inv_r2;
-        acc += keep(active, wq * kernel2(yk) * inv_r);
+        acc += only(active, wq * kernel2(yk) * inv_r);
         // d/dp g(|p - s|^2 / r^2) / r = g'(y) 2 (p - s) / r^3
         const V c = wq * kernel_dy2(yk) * 2.0 * inv_r2 * inv_r;
-        const V ca = keep(active, c);
+        const V ca = only(active, c);
         ax += ca * (wx - t * s.u.x);
         ay += ca * (wy - t * s.u.y);
         az += ca * (wz - t * s.u.z);
@@ -259,7 +279,7 @@ void add_primitive_bounds(const Primitive& s, std::size_t n, const double* lox, 
   const auto axis = [](V q, V blo, V bhi, V& near2, V& far2) {
     const V below = blo - q, above = q - bhi;
     const V gap = pick(below > 0.0, below, pick(above > 0.0, above, splat(0.0)));
-    const V span = pick(below > above, -above, -below);
+    const V span = max2(-below, -above);  // (below > above) ? -above : -below
     near2 += gap * gap;
     far2 += span * span;
   };
@@ -286,14 +306,14 @@ void add_primitive_bounds(const Primitive& s, std::size_t n, const double* lox, 
       const Window2 win = window2(s, pw, w2, reach / kSupport);
       live = win.live;
       V smin = splat(0.0), smax = splat(0.0);
-      integrate2(s, win, [&](V t, V wq, M active) {
+      integrate2(s, win, [&](V t, V wq, const M* active) {
         const V inv_r = 1.0 / (s.ra + s.slope * t);
         const V inv_r2 = inv_r * inv_r;
         V near2 = splat(0.0), far2 = splat(0.0);
         axis(s.a.x + t * s.u.x, bx0, bx1, near2, far2);
         axis(s.a.y + t * s.u.y, by0, by1, near2, far2);
         axis(s.a.z + t * s.u.z, bz0, bz1, near2, far2);
-        const V wa = keep(active, wq);
+        const V wa = only(active, wq);
         smax += wa * kernel2(near2 * inv_r2) * inv_r;
         smin += wa * kernel2(far2 * inv_r2) * inv_r;
       });
