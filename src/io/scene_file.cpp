@@ -133,7 +133,9 @@ void put_shape(std::string& out, const Shape& s) {
       put(out, stamps[k].radius);
       out += stamps[k].erase ? ",\"erase\":true}" : ",\"erase\":false}";
     }
-    out += "]}}";
+    out += "]},\"view_height\":";
+    put(out, part.view_height);
+    out += "}";
   }
   out += "]}";
 }
@@ -296,7 +298,7 @@ Kind member_kind(Kind parent, const std::string& key) {
                  : Kind::skip;
     case Kind::part:
       if (key == "region") return Kind::region;
-      return key == "frame" ? Kind::value : Kind::skip;
+      return key == "frame" || key == "view_height" ? Kind::value : Kind::skip;
     case Kind::region: return key == "stamps" ? Kind::stamps : Kind::skip;
     case Kind::stamp: return key == "center" || key == "radius" || key == "erase" ? Kind::value : Kind::skip;
     case Kind::fibre:
@@ -612,6 +614,8 @@ private:
       case Kind::part: {
         ShapePart p;
         p.frame = plane_at(o.at("frame"));
+        // Optional: files written before it was saved have none (0 = not recorded).
+        if (const auto vh = o.find("view_height")) p.view_height = vh->non_negative_float();
         o.at("region");
         p.region = std::move(m_region);
         m_region = BrushRegion();
