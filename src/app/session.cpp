@@ -29,6 +29,7 @@ void Session::resize(glm::ivec2 view_px) {
   gs.view_aspect = aspect;
   m_gestures = GestureRecognizer(gs);
   m_editor.set_view_aspect(aspect);
+  m_editor.set_view_height_px(float(view_px.y));
 }
 
 void Session::start_replay(Trace trace) { m_player.emplace(std::move(trace)); }

@@ -312,6 +312,8 @@ void Editor::step(double now, double dt) {
   // are story elements too.
   if (m_fills->busy() && m_synchronous_geometry) m_fills->wait_idle();
   if (m_fills->collect()) sync_story();
+  // The lattice follows the camera (cheap when nothing changes: a box test per shape).
+  if (m_view_height_px > 0.0f) m_geometry->set_view(m_camera, m_view_height_px);
   m_now = now;
   for (auto& t : m_tools)
     if (t) t->step(*this, now, dt);

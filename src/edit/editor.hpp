@@ -25,6 +25,7 @@
 // extends the shape under it or makes a new one; fields and meshes are derived by the
 // GeometryService (meshing off this thread), fibre fields by the FibreService, fillings by
 // the FillService, all on one JobPool.
+#include <cmath>
 #include <expected>
 #include <memory>
 #include <optional>
@@ -74,6 +75,9 @@ public:
   const Document& document() const override { return m_doc; }
   const Camera& camera() const override { return m_camera; }
   void set_view_aspect(float aspect);
+  // The view's height in pixels: shapes are re-meshed finer when the camera comes close
+  // (derive/geometry_service.hpp, set_view). 0 (the default): never.
+  void set_view_height_px(float px) { m_view_height_px = std::isfinite(px) && px > 0.0f ? px : 0.0f; }
   ShapeCategory category() const override { return m_category; }
   const Timeline& timeline() const override { return m_timeline; }
   // The story at the playhead: the elements and their states (state i is element i's).
@@ -190,6 +194,7 @@ private:
   std::string m_hint;
   double m_hint_until = -1.0;
   double m_now = 0.0;  // simulation time of the last step
+  float m_view_height_px = 0.0f;
   RegionBrush m_region;
   CameraDrag m_camera_drag;                   // right / middle drags, and every drag in play mode
   std::string m_scene_path = kDefaultScenePath;  // the current document's file

@@ -99,6 +99,7 @@ Placement place_region(const BrushRegion& view_region, float aspect, const Camer
   frame.x_axis = cam.right();
   frame.y_axis = -cam.up();
   const float scale = cam.world_per_view_height(depth);
+  out.part.view_height = scale;  // how finely the shape is meshed (model/shape.hpp)
   for (const BrushStamp& s : stamps) {
     const Ray ray = cam.ray_through(view_pos(s.center));
     const float denom = glm::dot(ray.direction, fwd);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "derive/geometry_service.hpp"
 #include "edit/editor.hpp"
 #include "input/view_units.hpp"
 
@@ -153,6 +154,41 @@ TEST_F(NavigationTest, TheSameDragsGiveTheSameCamera) {
     return e.camera().view_matrix();
   };
   EXPECT_EQ(run(), run());
+}
+
+}  // namespace
+}  // namespace bs
+
+namespace bs {
+namespace {
+
+// The lattice follows the camera through the editor: zooming in on a shape re-meshes it
+// on a finer lattice (derive/geometry_service.hpp, set_view); orbiting at the same
+// distance does not. Without a view height (tests, the core bench) it never changes.
+TEST(NavigationLattice, ZoomingInOnAShapeMeshesItFinerAndOrbitingDoesNot) {
+  Editor ed;
+  ed.set_view_aspect(1.6f);
+  ed.set_view_height_px(800.0f);
+  ed.apply(ActionEvent{"tool.brush", "", 0});
+  drag(ed, {0.40f, 0.5f}, {0.60f, 0.52f}, kButtonPrimary);
+  ed.apply(ActionEvent{"shape.commit", "", 0});
+  double now = 0.0;
+  auto run = [&](int steps) {
+    for (int i = 0; i < steps; ++i, now += 1.0 / 60.0) ed.step(now, 1.0 / 60.0);
+  };
+  run(5);
+  ASSERT_EQ(ed.document().shapes.size(), 1u);
+  const std::uint32_t id = ed.document().shapes[0].id;
+  ASSERT_NE(ed.shape_mesh(id), nullptr);
+  const float painted = ed.geometry().cell_size(id);
+  ed.apply(ActionEvent{"camera.orbit", "0.05 0.02", 0});
+  run(3);
+  EXPECT_EQ(ed.geometry().cell_size(id), painted);
+  for (int i = 0; i < 6; ++i) ed.apply(ActionEvent{"camera.zoom", "1.5", 0});
+  run(3);
+  EXPECT_LT(ed.geometry().cell_size(id), 0.6f * painted);
+  const std::size_t closer = ed.shape_mesh(id)->triangle_count();
+  EXPECT_GT(closer, 0u);
 }
 
 }  // namespace
