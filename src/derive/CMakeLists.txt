@@ -2,6 +2,7 @@
 # long: shape fields and meshes, fibre fields' synthesis and lift, container fillings.
 add_library(bs_derive
   shape_geometry.cpp
+  part_skeleton.cpp
   geometry_service.cpp
   fibre_service.cpp
   fill_service.cpp

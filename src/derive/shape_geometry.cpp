@@ -9,6 +9,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "derive/part_skeleton.hpp"
+
 namespace bs {
 
 namespace {
@@ -35,83 +37,6 @@ float median_radius(const BrushRegion& region) {
   const std::size_t k = r.size() / 2;
   std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(k), r.end());
   return r[k];
-}
-
-// The stamps (in painting order) that can cover points within `reach` of p: one pass over
-// the region per skeleton vertex, then every query near it scans only these.
-using StampList = std::vector<BrushStamp>;
-void stamps_near(const BrushRegion& region, glm::vec2 p, float reach, StampList& out) {
-  out.clear();
-  for (const BrushStamp& s : region.stamps()) {
-    const glm::vec2 d = s.center - p;
-    const float m = reach + s.radius;
-    if (d.x * d.x + d.y * d.y <= m * m) out.push_back(s);
-  }
-}
-
-// Last stamp covering q decides (brush_region.hpp); none: outside.
-bool inside_region(const StampList& st, glm::vec2 q) {
-  for (std::size_t i = st.size(); i-- > 0;) {
-    const glm::vec2 d = q - st[i].center;
-    if (d.x * d.x + d.y * d.y <= st[i].radius * st[i].radius) return !st[i].erase;
-  }
-  return false;
-}
-
-// Distance from p along unit dir to the region's boundary, searched up to `reach`
-// (nullopt when still inside there). p must be inside.
-std::optional<float> boundary_distance(const StampList& region, glm::vec2 p, glm::vec2 dir, float reach) {
-  float lo = 0.0f, hi = -1.0f;
-  for (int k = 1; k <= 12; ++k) {
-    const float s = reach * float(k) / 12.0f;
-    if (!inside_region(region, p + dir * s)) {
-      hi = s;
-      break;
-    }
-    lo = s;
-  }
-  if (hi < 0.0f) return std::nullopt;
-  for (int it = 0; it < 24; ++it) {
-    const float m = 0.5f * (lo + hi);
-    (inside_region(region, p + dir * m) ? lo : hi) = m;
-  }
-  return 0.5f * (lo + hi);
-}
-
-// See the header: centres interior branch vertices between the boundary crossings
-// perpendicular to their branch.
-void centre_branch_vertices(Skeleton2D& sk, const BrushRegion& region) {
-  const std::size_t n = sk.points.size();
-  std::vector<int> degree(n, 0);
-  std::vector<std::array<std::uint32_t, 2>> nb(n, {0, 0});
-  for (const auto& s : sk.segments) {
-    if (s[0] >= n || s[1] >= n || s[0] == s[1]) continue;
-    if (degree[s[0]] < 2) nb[s[0]][std::size_t(degree[s[0]])] = s[1];
-    if (degree[s[1]] < 2) nb[s[1]][std::size_t(degree[s[1]])] = s[0];
-    ++degree[s[0]];
-    ++degree[s[1]];
-  }
-  const std::vector<glm::vec2> before = sk.points;  // directions from unmoved neighbours
-  StampList local;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (degree[i] != 2) continue;
-    const glm::vec2 t = before[nb[i][1]] - before[nb[i][0]];
-    const float len = glm::length(t);
-    const float r = sk.radii[i];
-    if (!(len > 0.0f) || !(r > 0.0f) || !std::isfinite(r)) continue;
-    stamps_near(region, before[i], 2.0f * r, local);
-    if (!inside_region(local, before[i])) continue;
-    const glm::vec2 nrm(-t.y / len, t.x / len);
-    const auto a = boundary_distance(local, before[i], nrm, 2.0f * r);
-    const auto b = boundary_distance(local, before[i], -nrm, 2.0f * r);
-    if (!a || !b) continue;
-    const float width = 0.5f * (*a + *b);
-    // Not a band cross-section (near a junction, in a cap, across a neighbouring stroke):
-    // leave the vertex as the skeleton made it.
-    if (std::abs(width - r) > kCentreMaxRadiusChange * r) continue;
-    sk.points[i] = before[i] + nrm * (0.5f * (*a - *b));
-    sk.radii[i] = width;
-  }
 }
 
 }  // namespace
@@ -198,7 +123,7 @@ bool skeletonise_parts(const Shape& shape, const JobControl& control, const Shap
         failed[k] = 1;
         return;
       }
-      centre_branch_vertices(*skel, part.region);
+      fit_part_skeleton(*skel, part.region);
       out[todo[k]] = std::move(*skel);
     }
   };
@@ -262,34 +187,8 @@ std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl
     segments.clear();
     for (const auto& s : sk.segments) segments.emplace_back(s[0], s[1]);
     g.first_primitive = std::uint32_t(out.field.primitives().size());
-    if (!sk.empty()) {
-      // Free-end caps (see the header): an extension segment and a weak point primitive.
-      std::vector<glm::vec3> pts = g.points, cap_points;
-      std::vector<float> radii = sk.radii, cap_radii;
-      std::vector<int> degree(sk.points.size(), 0);
-      std::vector<std::uint32_t> other(sk.points.size(), 0);
-      for (const auto& s : sk.segments) {
-        if (s[0] >= sk.points.size() || s[1] >= sk.points.size() || s[0] == s[1]) continue;
-        ++degree[s[0]];
-        ++degree[s[1]];
-        other[s[0]] = s[1];
-        other[s[1]] = s[0];
-      }
-      for (std::size_t p = 0; p < sk.points.size(); ++p) {
-        if (degree[p] != 1) continue;
-        const glm::vec2 d = sk.points[p] - sk.points[other[p]];
-        const float len = glm::length(d), r = sk.radii[p];
-        if (!(len > 0.0f) || !std::isfinite(len) || !(r > 0.0f)) continue;
-        const glm::vec2 dir = d / len;
-        pts.push_back(part.frame.to_world(sk.points[p] + dir * (kCapExtension * r)));
-        radii.push_back(r);
-        segments.emplace_back(std::uint32_t(p), std::uint32_t(pts.size() - 1));
-        cap_points.push_back(part.frame.to_world(sk.points[p] + dir * (kCapPointOffset * r)));
-        cap_radii.push_back(kCapPointRadius * r);
-      }
-      out.field.add_skeleton(pts, radii, segments);
-      if (!cap_points.empty()) out.field.add_skeleton(cap_points, cap_radii, {}, kCapPointWeight);
-    }
+    // Free ends get caps (implicit/primitive.hpp), so each reaches its painted tip.
+    if (!sk.empty()) out.field.add_skeleton(g.points, sk.radii, segments, 1.0f, true);
     g.primitive_count = std::uint32_t(out.field.primitives().size()) - g.first_primitive;
     for (std::uint32_t k = 0; k < g.primitive_count; ++k)
       g.bounds.grow(out.field.primitives()[g.first_primitive + k].box);

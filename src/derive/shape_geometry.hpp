@@ -13,36 +13,22 @@
 //     region_raster's cell and side caps (512^2 cells) bound the cost of huge regions;
 //   - everything else at region_to_skeleton's defaults (exact radii from the stamps, spur
 //     pruning at 0.8 of the junction radius, simplification in cells).
-// Axis centring (after region_to_skeleton). The skeleton's vertices sit on raster cell
-// centres, up to ~0.6 cell off the true axis (7% of r at 8 cells per radius), and
-// region_to_skeleton refines radii and free ends but not interior positions; a tube then
-// bulges on one side by that much (measured: up to 6% on diagonal bands). So every vertex
-// of degree 2 is moved to the midpoint of the two boundary crossings along the
-// perpendicular to its branch (chord of its two neighbours), found by bisection against
-// the painted stamps themselves (last stamp wins), and takes half their distance as its
-// radius - unless that half-width differs from its radius by more than
-// kCentreMaxRadiusChange (not a band cross-section: near a junction, in a cap), when it
-// stays as it was. Junctions and free ends are left to region_to_skeleton.
+// Fitting (after region_to_skeleton): the skeleton is centred on the painted band, its
+// chords split where they sag off a curved band, and its vertices moved outward against
+// the SCALIS sum's pull toward the concave side (derive/part_skeleton.hpp).
 //
 // Placement in 3D: point p (plane coords) -> frame.to_world(p); radii unchanged (the plane
 // coordinates are world units). Segments become segment primitives; a point used by no
 // segment becomes a point primitive (a sphere: a painted dot or round blob).
 //
 // Free-end caps. A SCALIS segment is normalised for an infinite one: at a free end the
-// field integrates only half a kernel, and the iso-surface of a constant-radius segment
-// crosses its axis 0.455 r INSIDE the end (computed from scalis_kernel.hpp; measured with
-// the Field), 1.455 r short of the painted tip (region_to_skeleton puts the end where the
-// maximal disc touches the cap, so the tip is end + r), and a short isolated segment
-// (length ~ r, a short dab) gives no surface at all. So each free end (skeleton point of
-// degree 1) gets, along the direction of its segment, an extension segment of length
-// kCapExtension r at constant radius r, plus a point primitive of radius kCapPointRadius r
-// and weight kCapPointWeight at kCapPointOffset r beyond the end. The four constants were
-// fitted (grid search against the field) so that the surface follows the painted
-// capsule - radius r up to the end, a semicircle of radius r beyond it - for a long band
-// and for isolated segments of length 0.6 r to 4 r: largest radial deviation 7% of r (at
-// the cap; the tube away from the end is untouched). They scale with r, so the caps stay
-// scale-invariant. The skeleton kept in PartGeometry is the region's, without the caps.
-//
+// field integrates only half a kernel, so the surface would stop 0.455 r inside the end
+// and the tube narrow over its last two radii. Each free end (skeleton point of degree 1)
+// gets a cap primitive (implicit/primitive.hpp) for its end radius and the direction of
+// its segment, which makes a constant-radius segment exactly a capsule whatever its
+// length (a short dab included). region_to_skeleton puts the end where the maximal disc
+// touches the painted cap, so the hemisphere reaches the painted tip.
+
 // Reuse: with `previous` (the ShapeField built for an earlier revision of the same shape),
 // a part whose input (frame and stamps) is unchanged, bit for bit, at the same index
 // keeps its skeleton instead of re-skeletonising it. The result is identical either way.
@@ -88,12 +74,7 @@ struct ShapeField {
 };
 
 inline constexpr int kTargetCellsAcross = 96;
-inline constexpr float kCentreMaxRadiusChange = 0.2f;
 inline constexpr float kCellsPerRadius = 2.8f;
-inline constexpr float kCapExtension = 0.5f;
-inline constexpr float kCapPointOffset = 0.5f;
-inline constexpr float kCapPointRadius = 0.85f;
-inline constexpr float kCapPointWeight = 0.4f;
 inline constexpr float kCellsPerThinRadius = 8.0f;
 
 // The settings build_shape_field uses for one part (exposed for tools and tests).

@@ -40,9 +40,21 @@ bool Field::add_segment(const glm::vec3& a, const glm::vec3& b, float ra, float 
   return true;
 }
 
+bool Field::add_cap(const glm::vec3& end, const glm::vec3& outward, float radius, float weight) {
+  const float len = glm::length(outward);
+  if (!finite(end) || !finite(outward) || !(len > 0.0f) || !std::isfinite(len) || !valid_radius(radius) ||
+      !valid_weight(weight)) {
+    log::warn("Field::add_cap: invalid cap primitive skipped");
+    return false;
+  }
+  m_prims.push_back(Primitive::make_cap(end, outward / len, radius, weight));
+  rebuild();
+  return true;
+}
+
 std::size_t Field::add_skeleton(std::span<const glm::vec3> points, std::span<const float> radii,
                                 std::span<const std::pair<std::uint32_t, std::uint32_t>> segments,
-                                float weight) {
+                                float weight, bool cap_free_ends) {
   if (!valid_weight(weight)) {
     log::warn("Field::add_skeleton: invalid weight, nothing added");
     return 0;
@@ -53,6 +65,8 @@ std::size_t Field::add_skeleton(std::span<const glm::vec3> points, std::span<con
   const std::size_t n = std::min(points.size(), radii.size());
   std::size_t added = 0, skipped = 0;
   std::vector<bool> used(n, false);
+  std::vector<int> degree(n, 0);
+  std::vector<std::uint32_t> other(n, 0);
   for (const auto& [i, j] : segments) {
     if (i >= n || j >= n || !finite(points[i]) || !finite(points[j]) || !valid_radius(radii[i]) ||
         !valid_radius(radii[j])) {
@@ -61,7 +75,21 @@ std::size_t Field::add_skeleton(std::span<const glm::vec3> points, std::span<con
     }
     m_prims.push_back(Primitive::make_segment(points[i], points[j], radii[i], radii[j], weight));
     used[i] = used[j] = true;
+    if (i != j) {
+      ++degree[i], ++degree[j];
+      other[i] = j, other[j] = i;
+    }
     ++added;
+  }
+  if (cap_free_ends) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (degree[i] != 1) continue;
+      const glm::vec3 out = points[i] - points[other[i]];
+      // A segment shorter than this is a point primitive (make_segment): no end to cap.
+      if (!(glm::length(out) > 1e-6f * radii[i])) continue;
+      m_prims.push_back(Primitive::make_cap(points[i], glm::normalize(out), radii[i], weight));
+      ++added;
+    }
   }
   // An isolated skeleton point (a dot painted with the brush) becomes a sphere.
   for (std::size_t i = 0; i < n; ++i) {

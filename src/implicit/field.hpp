@@ -11,16 +11,19 @@
 // Skeleton input (add_skeleton): points[i] (3D, placed by the caller), radii[i] > 0 (one
 // per point), segments = pairs of point indices. Invalid entries (out-of-range index,
 // non-finite coordinate, radius <= 0 or non-finite) are skipped with a warning; the count
-// of primitives added is returned. A point used by no segment becomes a sphere.
+// of primitives added is returned. A point used by no segment becomes a sphere. With
+// cap_free_ends, every point used by exactly one segment (a free end) also gets a cap
+// (add_cap) pointing away from that segment.
 //
 // Known behaviour of SCALIS segments (measured, see tests/implicit): a long constant-radius
 // tube has its surface at r (exact up to quadrature, any scale); a cone follows the
 // linear radius within ~0.3% away from its ends and ~1.4% within 2 radii of them. A free
-// end (a skeleton vertex of degree 1) is not capped: on the axis the surface stops 0.45 r
-// short of the end point, as the kernel window is cut there. Callers that want a round
-// cap reaching r beyond the end extend the last segment by ~1.45 r_end. Next to a thick
-// branch of radius R_t, a thin one keeps its radius within 3% from 2.5 R_t off the thick
-// axis on (exactly beyond 3 R_t: compact support).
+// end (a skeleton vertex of degree 1) is not capped by add_skeleton: on the axis the
+// surface stops 0.45 r short of the end point, as the kernel window is cut there, and the
+// tube narrows over the last ~2 r. add_cap gives such an end its hemisphere (see
+// primitive.hpp: a constant-radius segment with caps at both ends is exactly a capsule).
+// Next to a thick branch of radius R_t, a thin one keeps its radius within 3% from 2.5 R_t
+// off the thick axis on (exactly beyond 3 R_t: compact support).
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -44,9 +47,12 @@ public:
   bool add_point(const glm::vec3& centre, float radius, float weight = 1.0f);
   bool add_segment(const glm::vec3& a, const glm::vec3& b, float ra, float rb,
                    float weight = 1.0f);
+  // The cap of a free segment end at `end`, `outward` pointing away from the segment
+  // (any non-zero length), radius = the segment's radius there, weight = the segment's.
+  bool add_cap(const glm::vec3& end, const glm::vec3& outward, float radius, float weight = 1.0f);
   std::size_t add_skeleton(std::span<const glm::vec3> points, std::span<const float> radii,
                            std::span<const std::pair<std::uint32_t, std::uint32_t>> segments,
-                           float weight = 1.0f);
+                           float weight = 1.0f, bool cap_free_ends = false);
   void clear();
 
   float value(const glm::vec3& p) const;

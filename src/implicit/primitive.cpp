@@ -117,7 +117,108 @@ float box_slack(const AABB& b) {
   return 4e-7f * std::max({m.x, m.y, m.z}) + 1e-30f;
 }
 
+// The cap (primitive.hpp), in coordinates scaled by 1 / r: t along u from E, q the
+// squared distance from the axis. With A = 1 - q / R^2 and a = R sqrt(A) (the kernel's
+// reach along the axis at that distance), the kernel along the axis is (A - s^2 / R^2)^3
+// and its integral from 0 to s is g(s); h(s) is the integral of (A - s^2 / R^2)^2, which
+// gives the derivative in q.
+struct CapTerms {
+  double A = 0.0, a = 0.0;
+  double g(double s) const {
+    const double s2 = s * s;
+    return s * (A * A * A - s2 * (A * A / kSupport2 - s2 * (0.6 * A / (kSupport2 * kSupport2) -
+                                                            s2 / (7.0 * kSupport2 * kSupport2 * kSupport2))));
+  }
+  double h(double s) const {
+    const double s2 = s * s;
+    return s * (A * A - s2 * (2.0 * A / (3.0 * kSupport2) - s2 / (5.0 * kSupport2 * kSupport2)));
+  }
+  double k(double s) const {
+    const double v = A - s * s / kSupport2;
+    return v > 0.0 ? v * v * v : 0.0;
+  }
+};
+
+// F(sqrt(x2)) of the infinite segment (scalis_kernel.hpp), and dF / d(x2).
+const double kProfile = kSegNorm * (32.0 / 35.0) / (kSupport2 * kSupport2 * kSupport2);
+double profile(double x2, double* d_dx2) {
+  const double m = kSupport2 - x2;
+  if (m <= 0.0) {
+    if (d_dx2) *d_dx2 = 0.0;
+    return 0.0;
+  }
+  const double m25 = m * m * std::sqrt(m);
+  if (d_dx2) *d_dx2 = -3.5 * kProfile * m25;
+  return kProfile * m25 * m;
+}
+
+// Unweighted cap value at (t, q); with grad, adds dC/dt and dC/dq to dt, dq.
+double cap_value(double t, double q, double* dt, double* dq) {
+  CapTerms c;
+  c.A = 1.0 - q / kSupport2;
+  if (c.A <= 0.0) return 0.0;
+  c.a = kSupport * std::sqrt(c.A);
+  if (t <= -c.a) return 0.0;
+  if (t <= 0.0) {
+    // Inside: the field of the missing half-line beyond E.
+    if (dt) {
+      *dt += kSegNorm * c.k(t);
+      *dq += kSegNorm * (-3.0 / kSupport2) * (c.h(t) + c.h(c.a));
+    }
+    return kSegNorm * (c.g(t) + c.g(c.a));
+  }
+  // Beyond E: the sphere's profile minus the half-line's own field.
+  const double x2 = t * t + q;
+  double dprof = 0.0;
+  const double target = profile(x2, dt ? &dprof : nullptr);
+  const double s0 = std::min(t, c.a);
+  if (dt) {
+    // d(x2)/dt = 2t, d(x2)/dq = 1.
+    *dt += dprof * 2.0 * t + (t < c.a ? kSegNorm * c.k(t) : 0.0);
+    *dq += dprof + kSegNorm * (3.0 / kSupport2) * (c.h(c.a) - c.h(s0));
+  }
+  return target - kSegNorm * (c.g(c.a) - c.g(s0));
+}
+
+// Range of the unweighted cap over the ball of radius `reach` (scaled) around (t, q):
+// the profile falls with the distance to the half-line, the half-line's field with t and
+// with the distance from the axis; the bounds combine the extremes of each term.
+void cap_range(double t, double q, double reach, double& lo, double& hi) {
+  const double rho = std::sqrt(std::max(q, 0.0));
+  const double d = t > 0.0 ? std::sqrt(t * t + q) : rho;
+  const double dn = std::max(0.0, d - reach), df = d + reach;
+  const double tmax = profile(dn * dn, nullptr), tmin = profile(df * df, nullptr);
+  auto half_line = [](double tt, double rr) {
+    CapTerms c;
+    c.A = 1.0 - rr * rr / kSupport2;
+    if (c.A <= 0.0) return 0.0;
+    c.a = kSupport * std::sqrt(c.A);
+    if (tt >= c.a) return 0.0;
+    return kSegNorm * (c.g(c.a) - c.g(std::max(tt, -c.a)));
+  };
+  const double smax = half_line(t - reach, std::max(0.0, rho - reach));
+  const double smin = half_line(t + reach, rho + reach);
+  // Inside the end (t <= -a everywhere in the ball) the cap is exactly 0: the bounds still
+  // hold, as profile - half-line is 0 there and the extremes bracket it.
+  lo = tmin - smax;
+  hi = tmax - smin;
+}
+
 }  // namespace
+
+Primitive Primitive::make_cap(const glm::vec3& end, const glm::vec3& outward, float r, float weight) {
+  Primitive p;
+  p.kind = Kind::cap;
+  p.a = glm::dvec3(end);
+  p.u = glm::normalize(glm::dvec3(outward));
+  p.ra = r;
+  p.weight = weight;
+  const glm::vec3 back = glm::vec3(p.a - p.u * (kSupport * double(r)));
+  const glm::vec3 e(float(kSupport * r));
+  p.box = AABB{glm::min(end, back) - e, glm::max(end, back) + e};
+  p.box = p.box.expanded(box_slack(p.box));
+  return p;
+}
 
 Primitive Primitive::make_point(const glm::vec3& c, float r, float weight) {
   Primitive p;
@@ -161,6 +262,12 @@ double primitive_value(const Primitive& s, const glm::dvec3& p) {
   if (s.kind == Primitive::Kind::point) {
     return s.weight * kPointNorm * scalis::kernel(w2 / (s.ra * s.ra));
   }
+  if (s.kind == Primitive::Kind::cap) {
+    const double inv_r = 1.0 / s.ra;
+    const double t = glm::dot(w, s.u) * inv_r;
+    const double q = std::max(0.0, w2 * inv_r * inv_r - t * t);
+    return s.weight * cap_value(t, q, nullptr, nullptr);
+  }
   const double pw = glm::dot(w, s.u);
   const Window win = support_window(s, pw, w2, 0.0);
   if (win.empty()) return 0.0;
@@ -181,6 +288,17 @@ double primitive_value_gradient(const Primitive& s, const glm::dvec3& p, glm::dv
     const double y = w2 * inv_r2;
     grad += (s.weight * kPointNorm * scalis::kernel_dy(y) * 2.0 * inv_r2) * w;
     return s.weight * kPointNorm * scalis::kernel(y);
+  }
+  if (s.kind == Primitive::Kind::cap) {
+    const double inv_r = 1.0 / s.ra;
+    const glm::dvec3 wn = w * inv_r;
+    const double t = glm::dot(wn, s.u);
+    const double q = std::max(0.0, glm::dot(wn, wn) - t * t);
+    double dt = 0.0, dq = 0.0;
+    const double v = cap_value(t, q, &dt, &dq);
+    // dt/dp = u / r, dq/dp = 2 (wn - t u) / r.
+    grad += (s.weight * inv_r) * (dt * s.u + 2.0 * dq * (wn - t * s.u));
+    return s.weight * v;
   }
   const double pw = glm::dot(w, s.u);
   const Window win = support_window(s, pw, w2, 0.0);
@@ -211,6 +329,11 @@ void primitive_bounds(const Primitive& s, const glm::dvec3& p, double reach, dou
     const double inv_r2 = 1.0 / (s.ra * s.ra);
     kmax = kPointNorm * scalis::kernel(near * near * inv_r2);
     kmin = kPointNorm * scalis::kernel(far * far * inv_r2);
+  } else if (s.kind == Primitive::Kind::cap) {
+    const double inv_r = 1.0 / s.ra;
+    const double t = glm::dot(w, s.u) * inv_r;
+    const double q = std::max(0.0, w2 * inv_r * inv_r - t * t);
+    cap_range(t, q, reach * inv_r, kmin, kmax);
   } else {
     const double pw = glm::dot(w, s.u);
     // Points of the ball reach the support of s(t) when |p - s(t)| - reach < R r(t).

@@ -55,4 +55,13 @@ inline double infinite_segment_field(double x) {
          (kSupport2 * kSupport2 * kSupport2);
 }
 
+// dF/dx of infinite_segment_field: at x = 1 it says how far the surface moves when the
+// field there changes (-7/8 for R = 3).
+inline double infinite_segment_slope(double x) {
+  const double d = kSupport2 - x * x;
+  if (d <= 0.0) return 0.0;
+  return -segment_normalisation() * (32.0 / 35.0) * 7.0 * x * std::pow(d, 2.5) /
+         (kSupport2 * kSupport2 * kSupport2);
+}
+
 }  // namespace bs::scalis

@@ -16,6 +16,8 @@ constexpr float kMinRadiusCells = 0.25f;
 // Cells of arclength before a free end that get precise radii before trimming: the end
 // cell after thinning is within a cell or two of the cap centre.
 constexpr float kPreciseEndCells = 8.0f;
+// How far (in radii) refine_point may walk a free end outward toward its cap centre.
+constexpr float kEndWalkRadii = 0.3f;
 
 // The painted region as a point test, in the grid's cell-index coordinates (cell (i, j)
 // has its centre at (i, j)), with the stamps bucketed so a test reads only nearby ones.
@@ -141,7 +143,10 @@ float boundary_distance(glm::vec2 p, glm::vec2 f, const StampIndex* index, float
 // directions) is largest. A free end maximises D + 0.5 * (displacement along the
 // outward direction): along the axis before the cap centre D is flat and the term pulls
 // outward, beyond it D falls as fast as the end advances, so the optimum is the cap
-// centre, where end + D reaches the painted tip.
+// centre, where end + D reaches the painted tip. Thinning often stops a few cells short
+// of the cap centre (near it the nearest outside cell flips between the sides and the
+// cap, so the cells there are no ridge anchors): a free end first walks outward in half
+// cells, up to kEndWalkRadii of its radius, while that improves the objective.
 void refine_point(const StampIndex& index, glm::vec2& p, float& r, glm::vec2 outward) {
   constexpr int kDirs = 16;
   int first = 0;  // the direction that last limited the distance: tried first
@@ -167,6 +172,20 @@ void refine_point(const StampIndex& index, glm::vec2& p, float& r, glm::vec2 out
   float best_d = distance(p, -1.0f);
   if (best_d < 0.0f) return;
   float best = best_d;
+  if (glm::dot(outward, outward) > 0.0f) {
+    const int steps = std::max(2, int(std::ceil(2.0f * kEndWalkRadii * best_d)));
+    for (int k = 1, misses = 0; k <= steps && misses < 2; ++k) {
+      const glm::vec2 q = origin + outward * (0.5f * float(k));
+      const float bonus = 0.25f * float(k);
+      const float d = distance(q, best - bonus);
+      if (d >= 0.0f && d + bonus > best) {
+        best = d + bonus, best_d = d, best_p = q;
+        misses = 0;
+      } else {
+        ++misses;
+      }
+    }
+  }
   for (float step : {0.4f, 0.1f}) {
     const glm::vec2 c = best_p;
     for (int dj = -2; dj <= 2; ++dj)
@@ -327,10 +346,67 @@ std::optional<Skeleton2D> skeletonize(const RegionGrid& grid, const RegionToSkel
   return out;
 }
 
+// The skeletons of the grid's holes (4-connected outside components that do not reach
+// the border; region_raster has already filled the pinholes), one each, in the grid's
+// units: each hole becomes a grid of its own (its cells inside, a border of one cell)
+// and is skeletonised from the raster. false when cancelled.
+bool hole_skeletons(const RegionGrid& grid, const RegionToSkeletonSettings& s, std::vector<Skeleton2D>& out) {
+  out.clear();
+  const int w = grid.w, h = grid.h;
+  std::vector<int32_t> label(grid.inside.size(), -1);
+  std::vector<int32_t> stack;
+  auto flood = [&](int32_t start, int32_t id, int& i0, int& j0, int& i1, int& j1) {
+    label[std::size_t(start)] = id;
+    stack.assign(1, start);
+    i0 = j0 = INT32_MAX, i1 = j1 = -1;
+    while (!stack.empty()) {
+      const int32_t c = stack.back();
+      stack.pop_back();
+      const int i = c % w, j = c / w;
+      i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
+      const int ni[4] = {i + 1, i - 1, i, i}, nj[4] = {j, j, j + 1, j - 1};
+      for (int k = 0; k < 4; ++k) {
+        if (ni[k] < 0 || nj[k] < 0 || ni[k] >= w || nj[k] >= h) continue;
+        const int32_t q = nj[k] * w + ni[k];
+        if (label[std::size_t(q)] >= 0 || grid.inside[std::size_t(q)]) continue;
+        label[std::size_t(q)] = id;
+        stack.push_back(q);
+      }
+    }
+  };
+  int i0, j0, i1, j1;
+  flood(0, 0, i0, j0, i1, j1);  // the outside: cell 0 is border
+  int32_t next = 1;
+  for (int32_t k = 0; k < int32_t(label.size()); ++k) {
+    if (label[std::size_t(k)] >= 0 || grid.inside[std::size_t(k)]) continue;
+    if (s.control.cancelled()) return false;
+    const int32_t id = next++;
+    flood(k, id, i0, j0, i1, j1);
+    RegionGrid hole;
+    hole.w = i1 - i0 + 3;
+    hole.h = j1 - j0 + 3;
+    hole.cell = grid.cell;
+    hole.origin = grid.origin + glm::vec2(float(i0 - 1), float(j0 - 1)) * grid.cell;
+    hole.inside.assign(std::size_t(hole.w) * hole.h, 0);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        if (label[std::size_t(j) * w + i] == id)
+          hole.inside[std::size_t(j - j0 + 1) * hole.w + std::size_t(i - i0 + 1)] = 1;
+    RegionToSkeletonSettings hs = s;
+    hs.control = JobControl{s.control.cancel_flag, {}};
+    auto sk = skeletonize(hole, hs, nullptr);
+    if (!sk) return false;
+    if (!sk->empty()) out.push_back(std::move(*sk));
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Skeleton2D> grid_to_skeleton(const RegionGrid& grid, const RegionToSkeletonSettings& s) {
-  return skeletonize(grid, s, nullptr);
+  auto out = skeletonize(grid, s, nullptr);
+  if (out && !out->empty() && !hole_skeletons(grid, s, out->holes)) return std::nullopt;
+  return out;
 }
 
 std::optional<Skeleton2D> region_to_skeleton(const BrushRegion& region, const RegionToSkeletonSettings& s) {
@@ -352,9 +428,15 @@ std::optional<Skeleton2D> region_to_skeleton(const BrushRegion& region, const Re
   if (s.control.cancelled()) return std::nullopt;
   s.control.report(0.1f);
   if (grid.empty()) return Skeleton2D{};
-  if (!s.exact_radii) return skeletonize(grid, s, nullptr);
-  const StampIndex index(region, grid, s.raster.clip);
-  return skeletonize(grid, s, &index);
+  std::optional<Skeleton2D> out;
+  if (!s.exact_radii) {
+    out = skeletonize(grid, s, nullptr);
+  } else {
+    const StampIndex index(region, grid, s.raster.clip);
+    out = skeletonize(grid, s, &index);
+  }
+  if (out && !out->empty() && !hole_skeletons(grid, s, out->holes)) return std::nullopt;
+  return out;
 }
 
 }  // namespace bs

@@ -235,6 +235,63 @@ void trim_end(SkeletonGraph::Branch& b, bool back, float tol, float window) {
   if (back) reverse_branch(b);
 }
 
+// The free end of branch b (front when !back) loses its corner tail, if it has one (see
+// the header); returns whether it did. The tail beyond vertex j is judged against the
+// disc at j and the branch's direction there (the chord from the vertex r_j further in).
+bool cut_corner_tail(SkeletonGraph::Branch& b, bool back, const SkeletonGraphSettings& s) {
+  if (back) reverse_branch(b);
+  const std::size_t n = b.points.size();
+  std::size_t cut = 0;
+  float arc = 0.0f;
+  for (std::size_t j = 1; j + 1 < n; ++j) {
+    arc += glm::length(b.points[j] - b.points[j - 1]);
+    const float rj = b.radii[j];
+    if (arc > s.corner_window * rj) break;
+    std::size_t m = j;
+    float back_len = 0.0f;
+    while (m + 1 < n && back_len < rj) {
+      back_len += glm::length(b.points[m + 1] - b.points[m]);
+      ++m;
+    }
+    const glm::vec2 chord = b.points[j] - b.points[m];
+    if (!(glm::dot(chord, chord) > 0.0f)) continue;
+    const glm::vec2 u = glm::normalize(chord);
+    float ahead = -1e30f, reach = -1e30f;
+    for (std::size_t k = 0; k < j; ++k) {
+      const glm::vec2 d = b.points[k] - b.points[j];
+      ahead = std::max(ahead, glm::dot(d, u) + b.radii[k]);
+      reach = std::max(reach, glm::length(d) + b.radii[k]);
+    }
+    const float excess = reach - rj, forward = ahead - rj;
+    if (excess < s.prune_fraction * rj && forward <= s.corner_side_ratio * excess &&
+        forward <= s.corner_forward_tolerance * rj)
+      cut = j;
+  }
+  if (cut > 0) {
+    b.points.erase(b.points.begin(), b.points.begin() + std::ptrdiff_t(cut));
+    b.radii.erase(b.radii.begin(), b.radii.begin() + std::ptrdiff_t(cut));
+  }
+  if (back) reverse_branch(b);
+  return cut > 0;
+}
+
+// Corner tails of every free end; returns whether any was cut.
+bool cut_corner_tails(SkeletonGraph& g, const SkeletonGraphSettings& s) {
+  const std::vector<int> deg = g.degrees();
+  bool changed = false;
+  for (auto& b : g.branches) {
+    if (!b.alive || b.a == b.b) continue;
+    for (int end = 0; end < 2; ++end) {
+      const uint32_t v = end == 0 ? b.a : b.b;
+      if (deg[v] != 1 || !cut_corner_tail(b, end == 1, s)) continue;
+      changed = true;
+      g.nodes[v].pos = end == 0 ? b.points.front() : b.points.back();
+      g.nodes[v].radius = end == 0 ? b.radii.front() : b.radii.back();
+    }
+  }
+  return changed;
+}
+
 }  // namespace
 
 void prune_skeleton_graph(SkeletonGraph& g, const SkeletonGraphSettings& s) {
@@ -263,7 +320,10 @@ void prune_skeleton_graph(SkeletonGraph& g, const SkeletonGraphSettings& s) {
       g.nodes[tip].alive = false;
     }
     const bool merged = merge_degree_two(g);
-    if (doomed.empty() && !merged) break;
+    // Only once no spur is left: a junction whose spurs all go is a free end whose
+    // remaining tails are judged in the next step.
+    const bool cut = doomed.empty() && !merged && cut_corner_tails(g, s);
+    if (doomed.empty() && !merged && !cut) break;
   }
 
 }

@@ -18,7 +18,20 @@
 //      branch into a bump on a ragged edge, which is always longer than R although the
 //      bump adds only its height. All spurs of a pass are removed together, so a star of
 //      short spurs (the centre of a disc) leaves its junction as a point;
-//    - nodes left with degree 2 are merged away (their two branches joined).
+//    - nodes left with degree 2 are merged away (their two branches joined);
+//    - corner tails: once no spur is left, the last part of a branch beyond vertex j
+//      (within corner_window * r_j of arclength from a free end) is cut when it is what a
+//      spur at j would be - its discs reach less than prune_fraction * r_j beyond the
+//      disc at j - and it does not carry the branch forward: beyond the hemisphere at j,
+//      along the branch's direction at j, its discs reach at most
+//      min(corner_side_ratio * that excess, corner_forward_tolerance * r_j). The medial
+//      axis of a band's square end forks into its two corners; when thinning on the raster
+//      keeps only one of the two forks (a corner that is a little rounder, or squarer, than
+//      the other: always, for back-and-forth strokes), the axis runs on into the other
+//      corner without a junction, and the band would bend there and narrow toward the
+//      corner's radius. Cut at the fork, the end is the disc that touches the square end,
+//      whose hemisphere reaches it. A tail that goes on along the branch (a tapering tip, a
+//      curve, a hook longer than prune_fraction * r_j) is kept.
 //    Then each free end is trimmed while its end disc is nested in the disc of a vertex
 //    further in (r_end + |p_end - p_i| <= r_i + trim_tolerance, for |p_end - p_i| <=
 //    trim_window): the end then lies where the maximal disc touches the boundary, so
@@ -64,6 +77,9 @@ struct SkeletonGraph {
 
 struct SkeletonGraphSettings {
   float prune_fraction = 0.8f;
+  float corner_window = 2.0f;             // in r_j
+  float corner_side_ratio = 0.5f;
+  float corner_forward_tolerance = 0.1f;  // in r_j
   float collapse_fraction = 0.5f;
   float trim_tolerance = 0.1f;  // cells
   // Only vertices this close (cells) to the end are compared with it. Nesting needs the

@@ -1,6 +1,7 @@
 # Shapes: region -> field -> mesh end to end, the geometry service.
 add_executable(test_shapes
   shape_modelling_test.cpp
+  shape_fidelity_test.cpp
   shape_timing_test.cpp
   geometry_service_test.cpp
 )

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -220,6 +221,102 @@ TEST(ScalisField, BvhMatchesBruteForceAndBoundsHold) {
   }
 }
 
+// Distance from p to the segment [a, b].
+double segment_distance(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
+  const glm::dvec3 ab = b - a;
+  const double l2 = glm::dot(ab, ab);
+  const double t = l2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+TEST(ScalisField, CappedSegmentIsExactlyACapsuleAtAnyLengthAndScale) {
+  // A constant-radius segment with both free ends capped has the field F(distance to the
+  // segment / r) (primitive.hpp), so its surface is the capsule: checked on points of the
+  // surface, and just inside and outside it, for stubs shorter than the radius to long
+  // tubes and over four decades of scale. The same skeleton through add_skeleton's
+  // cap_free_ends, split into collinear pieces, is the same capsule.
+  Rng rng(17);
+  for (double r : {0.01, 1.0, 100.0}) {
+    for (double len : {0.05, 0.5, 1.0, 2.0, 4.0, 12.0}) {
+      const glm::dvec3 a(rng.uniform(-1, 1) * r, rng.uniform(-1, 1) * r, 0.0);
+      glm::dvec3 dir(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      dir = glm::normalize(dir);
+      const glm::dvec3 b = a + dir * (len * r);
+      Field f, g;
+      ASSERT_TRUE(f.add_segment(glm::vec3(a), glm::vec3(b), float(r), float(r)));
+      ASSERT_TRUE(f.add_cap(glm::vec3(b), glm::vec3(dir), float(r)));
+      ASSERT_TRUE(f.add_cap(glm::vec3(a), glm::vec3(-dir), float(r)));
+      const glm::dvec3 mid = 0.5 * (a + b);
+      const std::vector<glm::vec3> pts{glm::vec3(a), glm::vec3(mid), glm::vec3(b)};
+      const std::vector<float> radii(3, float(r));
+      const std::vector<std::pair<std::uint32_t, std::uint32_t>> segs{{0, 1}, {1, 2}};
+      EXPECT_EQ(g.add_skeleton(pts, radii, segs, 1.0f, true), 4u);
+      double worst = 0.0;
+      for (int i = 0; i < 300; ++i) {
+        glm::dvec3 n(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        n = glm::normalize(n);
+        // A point of the capsule surface: from an axis point along n until distance r.
+        const glm::dvec3 c = a + (b - a) * rng.uniform(-0.3, 1.3);
+        const glm::dvec3 base = a + (b - a) * std::clamp(glm::dot(c - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+        double lo = 0.0, hi = 2.0 * r + len * r;
+        for (int k = 0; k < 60; ++k) {
+          const double m = 0.5 * (lo + hi);
+          (segment_distance(base + n * m, a, b) < r ? lo : hi) = m;
+        }
+        const glm::dvec3 p = base + n * (0.5 * (lo + hi));
+        worst = std::max(worst, std::abs(f.value_d(p) - scalis::kIso));
+        // (float vertex positions: the split pieces are collinear to ~1e-7 r)
+        EXPECT_NEAR(g.value_d(p), f.value_d(p), 1e-6);
+        const glm::dvec3 out = glm::normalize(p - base);
+        EXPECT_GT(f.value_d(base + out * (0.97 * glm::length(p - base))), scalis::kIso);
+        EXPECT_LT(f.value_d(base + out * (1.03 * glm::length(p - base))), scalis::kIso);
+      }
+      EXPECT_LT(worst, 1e-6) << "r " << r << " length " << len << " r";
+    }
+  }
+}
+
+TEST(ScalisField, CapGradientAndBoundsHold) {
+  Field f;
+  f.add_segment({0, 0, 0}, {2, 0.5f, 0}, 0.3f, 0.8f);
+  f.add_cap({2, 0.5f, 0}, {4, 1, 0}, 0.8f);
+  f.add_cap({0, 0, 0}, {-1, 0, 0.2f}, 0.3f);
+  f.add_cap({1, 1, 1}, {0, 0, 1}, 0.5f, -0.7f);
+  Rng rng(23);
+  int tested = 0;
+  for (int i = 0; i < 600; ++i) {
+    const glm::vec3 p(rng.uniform(-1.5, 4.5), rng.uniform(-2, 3), rng.uniform(-2, 3));
+    const glm::dvec3 dp(p);
+    const double h = 1e-5;
+    glm::dvec3 fd;
+    for (int a = 0; a < 3; ++a) {
+      glm::dvec3 e(0.0);
+      e[a] = h;
+      fd[a] = (f.value_d(dp + e) - f.value_d(dp - e)) / (2 * h);
+    }
+    const FieldSample s = f.sample(p);
+    EXPECT_NEAR(s.value, f.value(p), 1e-5);
+    if (glm::length(fd) > 1e-3) {
+      ++tested;
+      EXPECT_LT(glm::length(glm::dvec3(s.gradient) - fd), 1e-3 * std::max(1.0, glm::length(fd)));
+    }
+    // Bounds over a ball hold at points of the ball, and the value is 0 off the box.
+    double lo = 0.0, hi = 0.0;
+    const double reach = rng.uniform(0.0, 0.6);
+    for (const Primitive& prim : f.primitives()) primitive_bounds(prim, dp, reach, lo, hi);
+    glm::dvec3 dir(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const glm::dvec3 q = dp + glm::normalize(dir) * reach * rng.uniform();
+    EXPECT_LE(f.value_d(q), hi + 1e-9);
+    EXPECT_GE(f.value_d(q), lo - 1e-9);
+    for (const Primitive& prim : f.primitives()) {
+      if (!prim.box.contains(p)) {
+        EXPECT_EQ(primitive_value(prim, dp), 0.0);
+      }
+    }
+  }
+  EXPECT_GT(tested, 200);
+}
+
 TEST(ScalisField, InvalidInputIsSkipped) {
   Field f;
   EXPECT_FALSE(f.add_point({NAN, 0, 0}, 1.0f));
@@ -235,6 +332,10 @@ TEST(ScalisField, InvalidInputIsSkipped) {
   ASSERT_EQ(g.primitives().size(), 1u);
   EXPECT_EQ(g.primitives()[0].kind, Primitive::Kind::point);
   EXPECT_EQ(Field{}.value({0, 0, 0}), 0.0f);
+  EXPECT_FALSE(g.add_cap({0, 0, 0}, {0, 0, 0}, 1.0f));
+  EXPECT_FALSE(g.add_cap({0, 0, 0}, {1, 0, 0}, NAN));
+  EXPECT_FALSE(g.add_cap({0, 0, 0}, {INFINITY, 0, 0}, 1.0f));
+  EXPECT_EQ(g.primitives().size(), 1u);
 }
 
 }  // namespace

@@ -1,0 +1,368 @@
+// Fidelity of painted shapes to what was painted, measured on the final mesh: bands of
+// constant width (painted back and forth, or in single strokes) stay straight, keep their
+// width and end in round caps at the painted end; each arm of a Y and a curved band the
+// same; painted holes stay open at their painted size (rings, a plate with two holes, a
+// vessel wall with a window). Everything is painted through the real BrushTool with
+// pointer events, as a new user would, in pixels of a 1280 x 800 view.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "implicit/scalis_kernel.hpp"
+#include "util/mesh_checks.hpp"
+#include "util/shape_test_helpers.hpp"
+
+namespace bs {
+namespace {
+
+constexpr float kAspect = 1.6f;
+constexpr float kViewH = 800.0f;  // pixels
+constexpr float kPi = 3.14159265f;
+
+glm::vec2 px(float x, float y) { return {x / (kViewH * kAspect), y / kViewH}; }
+glm::vec2 px(glm::vec2 p) { return px(p.x, p.y); }
+
+// A stroke through pixel points, densely sampled.
+std::vector<glm::vec2> px_polyline(const std::vector<glm::vec2>& corners) {
+  std::vector<glm::vec2> v;
+  for (glm::vec2 c : corners) v.push_back(px(c));
+  return test::polyline(v, kAspect, 0.004f);
+}
+
+struct Scene {
+  Camera cam;
+  test::Painter painter{kAspect};
+  float world_per_px() const { return cam.world_per_view_height(cam.distance) / kViewH; }
+  glm::vec3 world(glm::vec2 p) const {
+    const Ray r = cam.ray_through(px(p));
+    return r.origin + r.direction * (cam.distance / glm::dot(r.direction, cam.forward()));
+  }
+  // Brush radius in pixels at full pressure.
+  void brush(float radius_px) { painter.tool.set_base_radius(radius_px / kViewH); }
+  void stroke(const std::vector<glm::vec2>& corners, float pressure = 1.0f, bool erase = false) {
+    painter.stroke(px_polyline(corners), pressure, erase);
+  }
+  // Commits, places and meshes the region as one new shape.
+  TriMesh mesh(ShapeField* field_out) {
+    auto region = painter.commit();
+    EXPECT_TRUE(region.has_value());
+    if (!region) return {};
+    std::vector<Shape> shapes;
+    Shape& shape = test::apply_placement(shapes, place_region(region->region, kAspect, cam, {}));
+    ShapeField local;
+    TriMesh m = test::mesh_shape(shape, 0.0f, &local);
+    if (std::getenv("BS_DUMP")) {
+      const float wpp = world_per_px();
+      for (const PartGeometry& g : local.parts) {
+        std::printf("skeleton: %zu points, %zu segments\n", g.skeleton.points.size(), g.skeleton.segments.size());
+        for (std::size_t i = 0; i < g.skeleton.points.size(); ++i) {
+          const glm::vec3 w = g.points[i];
+          const glm::vec3 v = cam.project(w);
+          std::printf("  %2zu (%7.1f %7.1f) r %6.2f\n", i, v.x * kViewH * kAspect, v.y * kViewH, g.skeleton.radii[i] / wpp);
+        }
+        for (const auto& sg : g.skeleton.segments) std::printf("  [%u %u]", sg[0], sg[1]);
+        std::printf("\n");
+      }
+    }
+    if (field_out) *field_out = std::move(local);
+    return m;
+  }
+};
+
+// Back-and-forth strokes filling a rectangle (centre c, length L along `dir`, width W,
+// pixels), as a person fills a band: rows one brush width apart or less, the pen lifted
+// between rows when `lift`, else one zigzag stroke.
+void fill_rectangle(Scene& s, glm::vec2 c, glm::vec2 dir, float L, float W, float brush_px, bool lift) {
+  s.brush(brush_px);
+  const glm::vec2 n(-dir.y, dir.x);
+  const int rows = std::max(2, int(std::ceil((W - 2.0f * brush_px) / (1.4f * brush_px))) + 1);
+  std::vector<glm::vec2> zig;
+  for (int k = 0; k < rows; ++k) {
+    const float off = -0.5f * W + brush_px + (W - 2.0f * brush_px) * float(k) / float(rows - 1);
+    glm::vec2 a = c + n * off - dir * (0.5f * L - brush_px), b = c + n * off + dir * (0.5f * L - brush_px);
+    if (k % 2) std::swap(a, b);
+    if (lift) {
+      s.stroke({a, b});
+    } else {
+      zig.push_back(a);
+      zig.push_back(b);
+    }
+  }
+  if (!lift) s.stroke(zig);
+}
+
+// Points where the mesh's edges cross the plane {x : dot(x - o, nrm) = 0}.
+std::vector<glm::vec3> slice(const TriMesh& m, glm::vec3 o, glm::vec3 nrm) {
+  std::vector<glm::vec3> out;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3)
+    for (int e = 0; e < 3; ++e) {
+      const glm::vec3 a = m.positions[m.indices[t + e]], b = m.positions[m.indices[t + (e + 1) % 3]];
+      const float da = glm::dot(a - o, nrm), db = glm::dot(b - o, nrm);
+      if ((da < 0.0f) == (db < 0.0f)) continue;
+      out.push_back(a + (b - a) * (da / (da - db)));
+    }
+  return out;
+}
+
+// A cross-section of a tube: its half-width in the painting plane, the offset of its
+// middle from the expected axis, and its half-depth (normal to the plane).
+struct Section {
+  float half_width = 0.0f, centre = 0.0f, half_depth = 0.0f;
+  bool ok = false;
+};
+
+// Across the tube whose axis runs through `at` along `along` (in the plane with normal
+// `plane_n`), considering only section points within `reach` of `at` (other arms).
+Section section(const TriMesh& m, glm::vec3 at, glm::vec3 along, glm::vec3 plane_n, float reach) {
+  const glm::vec3 side = glm::normalize(glm::cross(plane_n, along));
+  float lo = 1e30f, hi = -1e30f, dlo = 1e30f, dhi = -1e30f;
+  for (const glm::vec3& p : slice(m, at, along)) {
+    if (glm::length(p - at) > reach) continue;
+    const float v = glm::dot(p - at, side), z = glm::dot(p - at, plane_n);
+    lo = std::min(lo, v), hi = std::max(hi, v);
+    dlo = std::min(dlo, z), dhi = std::max(dhi, z);
+  }
+  Section s;
+  if (!(hi > lo)) return s;
+  s.ok = true;
+  s.half_width = 0.5f * (hi - lo);
+  s.centre = 0.5f * (hi + lo);
+  s.half_depth = 0.5f * (dhi - dlo);
+  return s;
+}
+
+// What the acceptance asks of a band (or arm) from painted end a to painted end b (the
+// tips of the painted region along its axis), radius r (half the painted width), all in
+// world units. `free_a`: the a end is a free end (not a junction).
+struct BandReport {
+  float width_spread = 0.0f;  // (max - min) / mean of the half-width, middle 60 %
+  float width_error = 0.0f;   // |mean / r - 1|
+  float roundness = 0.0f;     // max |half_depth / half_width - 1|, middle 60 %
+  float bend = 0.0f;          // max |centre offset| / r from a + r to b - r
+  float reach_b = 0.0f;       // (surface on the axis beyond b - b) / r, on the field, signed
+  float reach_a = 0.0f;
+  float cap_b = 0.0f;         // max |distance from the cap centre - r| / r over the b cap (field)
+  float cap_a = 0.0f;
+};
+
+// Distance from `from` (inside) along unit `dir` to where the field crosses the iso-value.
+float surface_along(const Field& f, glm::vec3 from, glm::vec3 dir, float max_d) {
+  float lo = 0.0f, hi = max_d;
+  if (f.value(from) <= float(scalis::kIso)) return 0.0f;
+  for (int i = 0; i < 40; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (f.value(from + dir * mid) > float(scalis::kIso) ? lo : hi) = mid;
+  }
+  return 0.5f * (lo + hi);
+}
+
+BandReport measure_band(const TriMesh& m, const Field& f, glm::vec3 a, glm::vec3 b, float r, glm::vec3 plane_n,
+                        bool free_a) {
+  BandReport rep;
+  const float L = glm::distance(a, b);
+  const glm::vec3 u = (b - a) / L;
+  std::vector<float> hw;
+  for (int k = 0; k <= 24; ++k) {
+    const float t = L * (0.2f + 0.6f * float(k) / 24.0f);
+    const Section s = section(m, a + u * t, u, plane_n, 2.5f * r);
+    if (!s.ok) {
+      rep.width_spread = 1e9f;
+      continue;
+    }
+    hw.push_back(s.half_width);
+    rep.roundness = std::max(rep.roundness, std::abs(s.half_depth / s.half_width - 1.0f));
+  }
+  if (hw.empty()) return rep;
+  const auto [mn, mx] = std::minmax_element(hw.begin(), hw.end());
+  double mean = 0.0;
+  for (float w : hw) mean += w;
+  mean /= double(hw.size());
+  rep.width_spread = std::max(rep.width_spread, float((*mx - *mn) / mean));
+  rep.width_error = float(std::abs(mean / r - 1.0));
+  for (float t = free_a ? r : 3.0f * r; t <= L - r; t += 0.25f * r) {
+    const Section s = section(m, a + u * t, u, plane_n, 2.5f * r);
+    if (s.ok) rep.bend = std::max(rep.bend, std::abs(s.centre) / r);
+  }
+  // The caps, on the field (the mesh's vertices sample a cap only where lattice edges
+  // cross it): from the cap centre (the painted end less r) along directions 0..90
+  // degrees off the axis, in the plane and out of it, where the field crosses the iso-value.
+  const glm::vec3 side = glm::normalize(glm::cross(plane_n, u));
+  auto cap = [&](glm::vec3 centre, glm::vec3 out, float& reach, float& worst) {
+    worst = 0.0f;
+    for (int k = 0; k <= 12; ++k) {
+      const float ang = 0.5f * kPi * float(k) / 12.0f;
+      for (glm::vec3 lateral : {side, -side, plane_n, -plane_n}) {
+        const glm::vec3 dir = std::cos(ang) * out + std::sin(ang) * lateral;
+        const float d = surface_along(f, centre, dir, 3.0f * r);
+        if (k == 0) reach = (d - r) / r;
+        worst = std::max(worst, std::abs(d - r) / r);
+      }
+    }
+  };
+  cap(b - u * r, u, rep.reach_b, rep.cap_b);
+  if (free_a) cap(a + u * r, -u, rep.reach_a, rep.cap_a);
+  return rep;
+}
+
+void print(const char* what, const BandReport& r) {
+  std::printf("%-34s width spread %5.1f%%  error %5.1f%%  roundness %4.1f%%  bend %5.3f r  reach a %+6.3f r "
+              "b %+6.3f r  cap a %5.3f b %5.3f\n",
+              what, 100.0f * r.width_spread, 100.0f * r.width_error, 100.0f * r.roundness, r.bend, r.reach_a,
+              r.reach_b, r.cap_a, r.cap_b);
+}
+
+void expect_band(const BandReport& r, const char* what, bool free_a = true) {
+  EXPECT_LE(r.width_spread, 0.05f) << what;
+  EXPECT_LE(r.width_error, 0.05f) << what;
+  EXPECT_LE(r.roundness, 0.05f) << what;
+  EXPECT_LE(r.bend, 0.05f) << what;
+  EXPECT_LE(std::abs(r.reach_b), 0.07f) << what;
+  EXPECT_LE(r.cap_b, 0.07f) << what;
+  if (free_a) {
+    EXPECT_LE(std::abs(r.reach_a), 0.07f) << what;
+    EXPECT_LE(r.cap_a, 0.07f) << what;
+  }
+}
+
+void expect_closed_genus(const TriMesh& m, long genus, const char* what) {
+  ASSERT_FALSE(m.empty()) << what;
+  EXPECT_TRUE(test::closed_manifold(m)) << what;
+  EXPECT_EQ(test::component_count(m), 1u) << what;
+  EXPECT_EQ(test::genus(m), genus) << what;
+}
+
+TEST(ShapeFidelity, BandsPaintedBackAndForthStayStraightAndKeepTheirWidth) {
+  // The case: about 450 x 110 px; then 2x to 10x the width, horizontal and slanted,
+  // one zigzag stroke or one stroke per row.
+  struct Case {
+    float length, width, angle;
+    bool lift;
+  };
+  const Case cases[] = {{450, 110, 0.0f, false}, {450, 110, 0.0f, true}, {220, 110, 0.0f, false},
+                        {330, 110, 0.0f, true},  {660, 110, 0.0f, false}, {900, 90, 0.0f, false},
+                        {450, 110, 0.35f, false}, {400, 130, 1.1f, true}, {300, 60, 0.7f, false}};
+  for (const Case& c : cases) {
+    Scene s;
+    const glm::vec2 dir(std::cos(c.angle), std::sin(c.angle)), centre(640.0f, 400.0f);
+    fill_rectangle(s, centre, dir, c.length, c.width, 24.0f, c.lift);
+    ShapeField sf;
+    const TriMesh m = s.mesh(&sf);
+    char what[96];
+    std::snprintf(what, sizeof what, "band %.0fx%.0f px at %.2f rad%s", c.length, c.width, c.angle,
+                  c.lift ? " (rows)" : " (zigzag)");
+    expect_closed_genus(m, 0, what);
+    const glm::vec3 a = s.world(centre - dir * (0.5f * c.length)), b = s.world(centre + dir * (0.5f * c.length));
+    const BandReport r = measure_band(m, sf.field, a, b, 0.5f * c.width * s.world_per_px(), -s.cam.forward(), true);
+    print(what, r);
+    expect_band(r, what);
+  }
+}
+
+TEST(ShapeFidelity, SingleStrokesOfConstantWidthStayStraightWithRoundCaps) {
+  for (float len : {100.0f, 200.0f, 500.0f}) {
+    for (float angle : {0.0f, 0.45f, 1.5708f}) {
+      for (float brush : {12.0f, 30.0f}) {
+        Scene s;
+        s.brush(brush);
+        const glm::vec2 dir(std::cos(angle), std::sin(angle)), centre(640.0f, 400.0f);
+        const glm::vec2 p0 = centre - dir * (0.5f * len), p1 = centre + dir * (0.5f * len);
+        s.stroke({p0, p1});
+        ShapeField sf;
+        const TriMesh m = s.mesh(&sf);
+        char what[96];
+        std::snprintf(what, sizeof what, "stroke %.0f px r %.0f at %.2f", len, brush, angle);
+        expect_closed_genus(m, 0, what);
+        const glm::vec3 a = s.world(p0 - dir * brush), b = s.world(p1 + dir * brush);
+        const BandReport r = measure_band(m, sf.field, a, b, brush * s.world_per_px(), -s.cam.forward(), true);
+        print(what, r);
+        expect_band(r, what);
+      }
+    }
+  }
+}
+
+// A Y of constant width: arms from the centre c to tips at angles (pixels), brush r.
+void expect_y_arms(Scene& s, glm::vec2 c, const std::vector<glm::vec2>& tips, float brush, const char* label) {
+  ShapeField sf;
+  const TriMesh m = s.mesh(&sf);
+  expect_closed_genus(m, 0, label);
+  for (std::size_t k = 0; k < tips.size(); ++k) {
+    const glm::vec2 dir = glm::normalize(tips[k] - c);
+    const glm::vec3 a = s.world(c), b = s.world(tips[k] + dir * brush);
+    const BandReport r = measure_band(m, sf.field, a, b, brush * s.world_per_px(), -s.cam.forward(), false);
+    char what[96];
+    std::snprintf(what, sizeof what, "%s arm %zu", label, k);
+    print(what, r);
+    expect_band(r, what, false);
+  }
+}
+
+TEST(ShapeFidelity, EachArmOfAConstantWidthYIsATubeOfThatWidth) {
+  const glm::vec2 c(640.0f, 420.0f);
+  const float brush = 22.0f;
+  const std::vector<glm::vec2> tips = {{640.0f, 120.0f}, {400.0f, 620.0f}, {880.0f, 620.0f}};
+  {  // One pass: down one arm, up to the centre, out along the others, without lifting.
+    Scene s;
+    s.brush(brush);
+    s.stroke({tips[0], c, tips[1], c, tips[2]});
+    expect_y_arms(s, c, tips, brush, "Y one pass");
+  }
+  {  // Three strokes from the centre out.
+    Scene s;
+    s.brush(brush);
+    for (glm::vec2 t : tips) s.stroke({c, t});
+    expect_y_arms(s, c, tips, brush, "Y three strokes");
+  }
+}
+
+TEST(ShapeFidelity, CurvedBandKeepsItsWidthAlongTheArc) {
+  for (float brush : {16.0f, 28.0f}) {
+    Scene s;
+    s.brush(brush);
+    const glm::vec2 c(640.0f, 560.0f);
+    const float R = 300.0f, a0 = 200.0f * kPi / 180.0f, a1 = 340.0f * kPi / 180.0f;
+    std::vector<glm::vec2> arc;
+    for (int k = 0; k <= 64; ++k) {
+      const float a = a0 + (a1 - a0) * float(k) / 64.0f;
+      arc.push_back(c + R * glm::vec2(std::cos(a), std::sin(a)));
+    }
+    s.stroke(arc);
+    ShapeField sf;
+    const TriMesh m = s.mesh(&sf);
+    expect_closed_genus(m, 0, "arc");
+    const float wpp = s.world_per_px(), r = brush * wpp;
+    const glm::vec3 cw = s.world(c), pn = -s.cam.forward();
+    std::vector<float> hw;
+    float bend = 0.0f;
+    for (int k = 0; k <= 24; ++k) {
+      const float a = a0 + (a1 - a0) * (0.2f + 0.6f * float(k) / 24.0f);
+      const glm::vec2 p = c + R * glm::vec2(std::cos(a), std::sin(a));
+      const glm::vec3 pw = s.world(p);
+      const glm::vec3 tangent = glm::normalize(s.world(p + glm::vec2(-std::sin(a), std::cos(a))) - pw);
+      const Section sec = section(m, pw, tangent, pn, 2.5f * r);
+      ASSERT_TRUE(sec.ok);
+      hw.push_back(sec.half_width);
+      bend = std::max(bend, std::abs(sec.centre) / r);
+      if (std::getenv("BS_DUMP")) std::printf("   angle %.1f: centre %+.3f r half-width %.3f r\n", a * 180 / kPi, sec.centre / r, sec.half_width / r);
+    }
+    (void)cw;
+    const auto [mn, mx] = std::minmax_element(hw.begin(), hw.end());
+    double mean = 0.0;
+    for (float w : hw) mean += w;
+    mean /= double(hw.size());
+    std::printf("arc brush %.0f: width spread %.1f%% error %.1f%% centre offset %.3f r\n", brush,
+                100.0 * (*mx - *mn) / mean, 100.0 * std::abs(mean / r - 1.0), bend);
+    EXPECT_LE((*mx - *mn) / mean, 0.05);
+    EXPECT_NEAR(mean / r, 1.0, 0.05);
+    EXPECT_LE(bend, 0.05f);
+  }
+}
+
+}  // namespace
+}  // namespace bs
+
