@@ -3,6 +3,7 @@
 add_library(bs_derive
   shape_geometry.cpp
   part_skeleton.cpp
+  hole_field.cpp
   geometry_service.cpp
   fibre_service.cpp
   fill_service.cpp

@@ -45,6 +45,24 @@ float LocalRegion::boundary(glm::vec2 p, glm::vec2 dir, float reach) const {
   return 0.5f * (lo + hi);
 }
 
+float LocalRegion::first_inside(glm::vec2 p, glm::vec2 dir, float reach) const {
+  float lo = 0.0f, hi = -1.0f;
+  for (int k = 1; k <= 64; ++k) {
+    const float s = reach * float(k) / 64.0f;
+    if (inside(p + dir * s)) {
+      hi = s;
+      break;
+    }
+    lo = s;
+  }
+  if (hi < 0.0f) return -1.0f;
+  for (int it = 0; it < 24; ++it) {
+    const float m = 0.5f * (lo + hi);
+    (inside(p + dir * m) ? hi : lo) = m;
+  }
+  return 0.5f * (lo + hi);
+}
+
 namespace {
 
 struct Adjacency {
@@ -101,8 +119,11 @@ void centre_vertices(Skeleton2D& sk, const BrushRegion& region, std::vector<char
   }
 }
 
-// Step 2.
-void split_sagging_chords(Skeleton2D& sk, const BrushRegion& region, std::vector<char>& band) {
+// Step 2; sag[s] is what is left of segment s's sag (the painted axis's offset from its
+// midpoint), zero where its midpoint is no band cross-section.
+void split_sagging_chords(Skeleton2D& sk, const BrushRegion& region, std::vector<char>& band,
+                          std::vector<glm::vec2>& sag) {
+  sag.assign(sk.segments.size(), glm::vec2(0.0f));
   std::deque<std::size_t> todo;
   for (std::size_t s = 0; s < sk.segments.size(); ++s) todo.push_back(s);
   while (!todo.empty()) {
@@ -118,22 +139,32 @@ void split_sagging_chords(Skeleton2D& sk, const BrushRegion& region, std::vector
     glm::vec2 nrm;
     float offset, width;
     if (!cross_section(region, m, (pb - pa) / len, r, nrm, offset, width)) continue;
+    sag[s] = nrm * offset;
     if (std::abs(offset) <= kChordSagRadii * r) continue;
+    sag[s] = glm::vec2(0.0f);
     const std::uint32_t c = std::uint32_t(sk.points.size());
     sk.points.push_back(m + nrm * offset);
     sk.radii.push_back(width);
     band.push_back(1);
     sk.segments[s] = {a, c};
     sk.segments.push_back({c, b});
+    sag.push_back(glm::vec2(0.0f));
     todo.push_back(s);
     todo.push_back(sk.segments.size() - 1);
   }
 }
 
-// Step 3.
-void compensate_curvature(Skeleton2D& sk, const std::vector<char>& band) {
+// Steps 2 (the sag left) and 3, from the centred positions.
+void offset_vertices(Skeleton2D& sk, const std::vector<char>& band, const std::vector<glm::vec2>& sag) {
   const Adjacency adj = adjacency(sk);
   const std::size_t n = sk.points.size();
+  // A chord that sags by s at its middle is off the painted axis by 2 s / 3 on average:
+  // each band vertex moves by 2/3 of the mean sag of its two chords.
+  std::vector<glm::vec2> sag_sum(n, glm::vec2(0.0f));
+  for (std::size_t s = 0; s < sk.segments.size(); ++s) {
+    sag_sum[sk.segments[s][0]] += sag[s];
+    sag_sum[sk.segments[s][1]] += sag[s];
+  }
   const double shift = 1.0 / (2.0 * std::abs(scalis::infinite_segment_slope(1.0)));
   // The point about `length` along the chain from v through its neighbour `first`,
   // stopping at a junction or free end.
@@ -152,6 +183,7 @@ void compensate_curvature(Skeleton2D& sk, const std::vector<char>& band) {
   std::vector<glm::vec2> moved = sk.points;
   for (std::uint32_t v = 0; v < n; ++v) {
     if (adj.degree[v] != 2 || !band[v]) continue;
+    moved[v] += sag_sum[v] * (1.0f / 3.0f);
     const float r = sk.radii[v];
     const glm::vec2 p = walk(v, adj.nb[v][0], r), q = walk(v, adj.nb[v][1], r), c = sk.points[v];
     const glm::vec2 u = c - p, w = q - p;
@@ -162,7 +194,7 @@ void compensate_curvature(Skeleton2D& sk, const std::vector<char>& band) {
     const glm::vec2 in = 0.5f * (p + q) - c;
     if (!(glm::dot(in, in) > 0.0f)) continue;
     const float kc = std::min(k, kMaxCurvatureRadius / r);
-    moved[v] = c - glm::normalize(in) * float(shift * double(kc) * double(r) * double(r));
+    moved[v] -= glm::normalize(in) * float(shift * double(kc) * double(r) * double(r));
   }
   sk.points = std::move(moved);
 }
@@ -171,9 +203,10 @@ void compensate_curvature(Skeleton2D& sk, const std::vector<char>& band) {
 
 void fit_part_skeleton(Skeleton2D& sk, const BrushRegion& region) {
   std::vector<char> band(sk.points.size(), 0);
+  std::vector<glm::vec2> sag;
   centre_vertices(sk, region, band);
-  split_sagging_chords(sk, region, band);
-  compensate_curvature(sk, band);
+  split_sagging_chords(sk, region, band, sag);
+  offset_vertices(sk, band, sag);
 }
 
 }  // namespace bs

@@ -37,7 +37,7 @@
 namespace bs {
 
 inline constexpr float kCentreMaxRadiusChange = 0.2f;
-inline constexpr float kChordSagRadii = 0.02f;
+inline constexpr float kChordSagRadii = 0.05f;
 inline constexpr float kMinSplitRadii = 0.5f;
 inline constexpr float kMaxCurvatureRadius = 1.0f / 3.0f;
 
@@ -53,6 +53,9 @@ public:
   // given at construction (less the distance from p to the centre); < 0 when still
   // inside there.
   float boundary(glm::vec2 p, glm::vec2 dir, float reach) const;
+  // From p (outside) along unit dir, the distance to the first painted point within
+  // `reach`, or < 0 (searched in steps of reach / 64, then bisected).
+  float first_inside(glm::vec2 p, glm::vec2 dir, float reach) const;
 
 private:
   std::vector<BrushStamp> m_stamps;

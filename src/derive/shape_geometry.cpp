@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "derive/hole_field.hpp"
 #include "derive/part_skeleton.hpp"
 
 namespace bs {
@@ -167,7 +168,6 @@ std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl
                                             const ShapeField* previous) {
   ShapeField out;
   out.parts.reserve(shape.parts.size());
-  std::vector<glm::vec3> points;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
   std::vector<std::optional<Skeleton2D>> skeletons;
   if (!skeletonise_parts(shape, control, previous, skeletons)) return std::nullopt;
@@ -187,8 +187,10 @@ std::optional<ShapeField> build_shape_field(const Shape& shape, const JobControl
     segments.clear();
     for (const auto& s : sk.segments) segments.emplace_back(s[0], s[1]);
     g.first_primitive = std::uint32_t(out.field.primitives().size());
-    // Free ends get caps (implicit/primitive.hpp), so each reaches its painted tip.
+    // Free ends get caps (implicit/primitive.hpp), so each reaches its painted tip; holes
+    // are dug out after (hole_field.hpp).
     if (!sk.empty()) out.field.add_skeleton(g.points, sk.radii, segments, 1.0f, true);
+    for (const Skeleton2D& hole : sk.holes) add_hole_primitives(out.field, hole, part);
     g.primitive_count = std::uint32_t(out.field.primitives().size()) - g.first_primitive;
     for (std::uint32_t k = 0; k < g.primitive_count; ++k)
       g.bounds.grow(out.field.primitives()[g.first_primitive + k].box);

@@ -29,6 +29,9 @@
 // length (a short dab included). region_to_skeleton puts the end where the maximal disc
 // touches the painted cap, so the hemisphere reaches the painted tip.
 
+// Holes: each hole of a part's region gets negative primitives fitted so that its
+// painted boundary is on the surface (derive/hole_field.hpp).
+//
 // Reuse: with `previous` (the ShapeField built for an earlier revision of the same shape),
 // a part whose input (frame and stamps) is unchanged, bit for bit, at the same index
 // keeps its skeleton instead of re-skeletonising it. The result is identical either way.

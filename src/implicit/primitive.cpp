@@ -198,10 +198,11 @@ void cap_range(double t, double q, double reach, double& lo, double& hi) {
   };
   const double smax = half_line(t - reach, std::max(0.0, rho - reach));
   const double smin = half_line(t + reach, rho + reach);
-  // Inside the end (t <= -a everywhere in the ball) the cap is exactly 0: the bounds still
-  // hold, as profile - half-line is 0 there and the extremes bracket it.
-  lo = tmin - smax;
-  hi = tmax - smin;
+  // The cap is never negative (inside it is the missing half-line's field; beyond the end
+  // the half-line is farther from p than a line at distance |p - E| would be, so its field
+  // is below half that line's), and never above the profile's extreme.
+  lo = std::max(0.0, tmin - smax);
+  hi = std::max(0.0, tmax - smin);
 }
 
 }  // namespace

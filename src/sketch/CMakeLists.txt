@@ -3,6 +3,7 @@ add_library(bs_sketch
   distance_transform.cpp
   medial_axis.cpp
   region_raster.cpp
+  region_holes.cpp
   region_to_skeleton.cpp
   skeleton_graph.cpp
 )

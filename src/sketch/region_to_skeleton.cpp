@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "sketch/distance_transform.hpp"
+#include "sketch/region_holes.hpp"
 
 namespace bs {
 
@@ -16,8 +17,10 @@ constexpr float kMinRadiusCells = 0.25f;
 // Cells of arclength before a free end that get precise radii before trimming: the end
 // cell after thinning is within a cell or two of the cap centre.
 constexpr float kPreciseEndCells = 8.0f;
-// How far (in radii) refine_point may walk a free end outward toward its cap centre.
-constexpr float kEndWalkRadii = 0.3f;
+// The first step (in radii) of refine_point's search for a free end's cap centre.
+constexpr float kEndSearchRadii = 0.15f;
+// A free end's last segment is at least this long (in its radius) after refinement.
+constexpr float kMinEndSegmentRadii = 0.5f;
 
 // The painted region as a point test, in the grid's cell-index coordinates (cell (i, j)
 // has its centre at (i, j)), with the stamps bucketed so a test reads only nearby ones.
@@ -25,8 +28,11 @@ class StampIndex {
 public:
   static constexpr int kBucket = 8;  // cells per bucket side
 
-  StampIndex(const BrushRegion& region, const RegionGrid& grid, const RegionBounds& clip)
-      : m_grid(grid), m_clip(clip) {
+  // `filled`: empty, or w x h, 1 on cells that count as painted whatever the stamps say
+  // (holes filled as gaps between strokes, region_holes.hpp).
+  StampIndex(const BrushRegion& region, const RegionGrid& grid, const RegionBounds& clip,
+             const std::vector<uint8_t>& filled)
+      : m_grid(grid), m_clip(clip), m_filled(filled) {
     m_bw = (grid.w + kBucket - 1) / kBucket;
     m_bh = (grid.h + kBucket - 1) / kBucket;
     m_buckets.resize(std::size_t(m_bw) * m_bh);
@@ -56,6 +62,8 @@ public:
       const glm::vec2 wp = m_grid.origin + (p + glm::vec2(0.5f)) * m_grid.cell;
       if (wp.x < m_clip.lo.x || wp.x > m_clip.hi.x || wp.y < m_clip.lo.y || wp.y > m_clip.hi.y) return false;
     }
+    if (!m_filled.empty() && m_filled[std::size_t(std::lround(p.y)) * std::size_t(m_grid.w) + std::size_t(std::lround(p.x))])
+      return true;
     const auto& list = m_buckets[std::size_t(int(p.y) / kBucket) * m_bw + std::size_t(int(p.x) / kBucket)];
     for (auto it = list.rbegin(); it != list.rend(); ++it) {
       const Disc& d = m_discs[*it];
@@ -74,6 +82,7 @@ private:
   };
   const RegionGrid& m_grid;
   RegionBounds m_clip;
+  const std::vector<uint8_t>& m_filled;
   int m_bw = 0, m_bh = 0;
   std::vector<Disc> m_discs;
   std::vector<std::vector<uint32_t>> m_buckets;
@@ -145,8 +154,9 @@ float boundary_distance(glm::vec2 p, glm::vec2 f, const StampIndex* index, float
 // outward, beyond it D falls as fast as the end advances, so the optimum is the cap
 // centre, where end + D reaches the painted tip. Thinning often stops a few cells short
 // of the cap centre (near it the nearest outside cell flips between the sides and the
-// cap, so the cells there are no ridge anchors): a free end first walks outward in half
-// cells, up to kEndWalkRadii of its radius, while that improves the objective.
+// cap, so the cells there are no ridge anchors), or a cell or two into a corner of a
+// square end, so a free end is searched for over a wider range: a compass search along
+// and across the branch, from steps of kEndSearchRadii of its radius down.
 void refine_point(const StampIndex& index, glm::vec2& p, float& r, glm::vec2 outward) {
   constexpr int kDirs = 16;
   int first = 0;  // the direction that last limited the distance: tried first
@@ -173,18 +183,28 @@ void refine_point(const StampIndex& index, glm::vec2& p, float& r, glm::vec2 out
   if (best_d < 0.0f) return;
   float best = best_d;
   if (glm::dot(outward, outward) > 0.0f) {
-    const int steps = std::max(2, int(std::ceil(2.0f * kEndWalkRadii * best_d)));
-    for (int k = 1, misses = 0; k <= steps && misses < 2; ++k) {
-      const glm::vec2 q = origin + outward * (0.5f * float(k));
-      const float bonus = 0.25f * float(k);
-      const float d = distance(q, best - bonus);
-      if (d >= 0.0f && d + bonus > best) {
-        best = d + bonus, best_d = d, best_p = q;
-        misses = 0;
-      } else {
-        ++misses;
+    // A free end: compass search along and across the branch, from steps of
+    // kEndSearchRadii of the radius down to 1/16 cell.
+    const glm::vec2 side(-outward.y, outward.x);
+    const glm::vec2 dirs[8] = {outward,  -outward, side, -side, glm::normalize(outward + side),
+                               glm::normalize(outward - side), glm::normalize(-outward + side),
+                               glm::normalize(-outward - side)};
+    for (float step = std::max(1.0f, kEndSearchRadii * best_d); step >= 0.0625f;) {
+      bool moved = false;
+      for (const glm::vec2& d : dirs) {
+        const glm::vec2 q = best_p + d * step;
+        const float bonus = 0.5f * glm::dot(q - origin, outward);
+        const float dq = distance(q, best - bonus);
+        if (dq >= 0.0f && dq + bonus > best) {
+          best = dq + bonus, best_d = dq, best_p = q;
+          moved = true;
+        }
       }
+      if (!moved) step *= 0.5f;
     }
+    p = best_p;
+    r = std::max(best_d, kMinRadiusCells);
+    return;
   }
   for (float step : {0.4f, 0.1f}) {
     const glm::vec2 c = best_p;
@@ -199,6 +219,73 @@ void refine_point(const StampIndex& index, glm::vec2& p, float& r, glm::vec2 out
   }
   p = best_p;
   r = std::max(best_d, kMinRadiusCells);
+}
+
+// The point about `length` back along the skeleton from its free end v (through
+// vertices of degree 2; stops at a junction or the other end).
+glm::vec2 along_branch(const Skeleton2D& sk, const std::vector<int>& uses, std::uint32_t v, float length) {
+  std::uint32_t prev = v, cur = v;
+  float acc = 0.0f;
+  for (std::size_t steps = 0; steps <= sk.points.size(); ++steps) {
+    std::uint32_t next = cur;
+    for (const auto& seg : sk.segments) {
+      const std::uint32_t o = seg[0] == cur ? seg[1] : seg[1] == cur ? seg[0] : cur;
+      if (o != cur && o != prev) {
+        next = o;
+        break;
+      }
+    }
+    if (next == cur) break;
+    acc += glm::length(sk.points[next] - sk.points[cur]);
+    prev = cur;
+    cur = next;
+    if (acc >= length || uses[cur] != 2) break;
+  }
+  return sk.points[cur];
+}
+
+// After the free ends moved to their cap centres (refine_point), a vertex of degree 2 kept
+// by the simplification a cell or two from the end can lie beside or beyond it: the last
+// segment would then point anywhere, and the end's cap (which takes that direction)
+// with it. Such a vertex closer to a free end than kMinEndSegmentRadii of the end's
+// radius goes; the end joins the vertex after it.
+void drop_stubs_at_free_ends(Skeleton2D& sk) {
+  const std::size_t n = sk.points.size();
+  std::vector<std::vector<std::uint32_t>> nb(n);
+  for (const auto& seg : sk.segments) {
+    if (seg[0] == seg[1]) continue;
+    nb[seg[0]].push_back(seg[1]);
+    nb[seg[1]].push_back(seg[0]);
+  }
+  std::vector<char> dropped(n, 0);
+  bool any = false;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    while (nb[v].size() == 1) {
+      const std::uint32_t u = nb[v][0];
+      if (nb[u].size() != 2 || glm::length(sk.points[u] - sk.points[v]) >= kMinEndSegmentRadii * sk.radii[v]) break;
+      const std::uint32_t w = nb[u][0] == v ? nb[u][1] : nb[u][0];
+      if (w == v) break;
+      dropped[u] = 1;
+      any = true;
+      nb[u].clear();
+      nb[v][0] = w;
+      std::replace(nb[w].begin(), nb[w].end(), u, v);
+    }
+  }
+  if (!any) return;
+  std::vector<std::uint32_t> index(n, 0);
+  Skeleton2D out;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    if (dropped[v]) continue;
+    index[v] = std::uint32_t(out.points.size());
+    out.points.push_back(sk.points[v]);
+    out.radii.push_back(sk.radii[v]);
+  }
+  for (std::uint32_t v = 0; v < n; ++v)
+    for (std::uint32_t u : nb[v])
+      if (v < u) out.segments.push_back({index[v], index[u]});
+  out.component_count = sk.component_count;
+  sk = std::move(out);
 }
 
 std::optional<Skeleton2D> skeletonize(const RegionGrid& grid, const RegionToSkeletonSettings& s,
@@ -323,12 +410,11 @@ std::optional<Skeleton2D> skeletonize(const RegionGrid& grid, const RegionToSkel
           out.radii[v] = cell_radius(i, j, true);
         glm::vec2 outward(0.0f);
         if (uses[v] == 1) {
-          for (const auto& seg : out.segments)
-            if (seg[0] == v || seg[1] == v) {
-              const glm::vec2 e = out.points[v] - out.points[seg[0] == v ? seg[1] : seg[0]];
-              if (glm::dot(e, e) > 0.0f) outward = glm::normalize(e);
-              break;
-            }
+          // The branch's direction over about one radius: the last segment alone can be a
+          // cell or two long, and a tilt in it would walk the end sideways.
+          const glm::vec2 from = along_branch(out, uses, std::uint32_t(v), out.radii[v]);
+          const glm::vec2 e = out.points[v] - from;
+          if (glm::dot(e, e) > 0.0f) outward = glm::normalize(e);
         }
         refine_point(*index, out.points[v], out.radii[v], outward);
         continue;
@@ -338,6 +424,7 @@ std::optional<Skeleton2D> skeletonize(const RegionGrid& grid, const RegionToSkel
       const std::size_t k = std::size_t(j) * w + i;
       if (grid.inside[k] && dt.feature[k] >= 0) out.radii[v] = cell_radius(i, j, true);
     }
+    drop_stubs_at_free_ends(out);
   }
 
   for (glm::vec2& p : out.points) p = grid.origin + (p + glm::vec2(0.5f)) * grid.cell;
@@ -346,55 +433,15 @@ std::optional<Skeleton2D> skeletonize(const RegionGrid& grid, const RegionToSkel
   return out;
 }
 
-// The skeletons of the grid's holes (4-connected outside components that do not reach
-// the border; region_raster has already filled the pinholes), one each, in the grid's
-// units: each hole becomes a grid of its own (its cells inside, a border of one cell)
-// and is skeletonised from the raster. false when cancelled.
-bool hole_skeletons(const RegionGrid& grid, const RegionToSkeletonSettings& s, std::vector<Skeleton2D>& out) {
+// The skeletons of the holes (region_holes.hpp), in the grid's units, from the raster
+// alone. false when cancelled.
+bool hole_skeletons(const RegionGrid& grid, const RegionHoles& holes, const RegionToSkeletonSettings& s,
+                    std::vector<Skeleton2D>& out) {
   out.clear();
-  const int w = grid.w, h = grid.h;
-  std::vector<int32_t> label(grid.inside.size(), -1);
-  std::vector<int32_t> stack;
-  auto flood = [&](int32_t start, int32_t id, int& i0, int& j0, int& i1, int& j1) {
-    label[std::size_t(start)] = id;
-    stack.assign(1, start);
-    i0 = j0 = INT32_MAX, i1 = j1 = -1;
-    while (!stack.empty()) {
-      const int32_t c = stack.back();
-      stack.pop_back();
-      const int i = c % w, j = c / w;
-      i0 = std::min(i0, i), i1 = std::max(i1, i), j0 = std::min(j0, j), j1 = std::max(j1, j);
-      const int ni[4] = {i + 1, i - 1, i, i}, nj[4] = {j, j, j + 1, j - 1};
-      for (int k = 0; k < 4; ++k) {
-        if (ni[k] < 0 || nj[k] < 0 || ni[k] >= w || nj[k] >= h) continue;
-        const int32_t q = nj[k] * w + ni[k];
-        if (label[std::size_t(q)] >= 0 || grid.inside[std::size_t(q)]) continue;
-        label[std::size_t(q)] = id;
-        stack.push_back(q);
-      }
-    }
-  };
-  int i0, j0, i1, j1;
-  flood(0, 0, i0, j0, i1, j1);  // the outside: cell 0 is border
-  int32_t next = 1;
-  for (int32_t k = 0; k < int32_t(label.size()); ++k) {
-    if (label[std::size_t(k)] >= 0 || grid.inside[std::size_t(k)]) continue;
-    if (s.control.cancelled()) return false;
-    const int32_t id = next++;
-    flood(k, id, i0, j0, i1, j1);
-    RegionGrid hole;
-    hole.w = i1 - i0 + 3;
-    hole.h = j1 - j0 + 3;
-    hole.cell = grid.cell;
-    hole.origin = grid.origin + glm::vec2(float(i0 - 1), float(j0 - 1)) * grid.cell;
-    hole.inside.assign(std::size_t(hole.w) * hole.h, 0);
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        if (label[std::size_t(j) * w + i] == id)
-          hole.inside[std::size_t(j - j0 + 1) * hole.w + std::size_t(i - i0 + 1)] = 1;
-    RegionToSkeletonSettings hs = s;
-    hs.control = JobControl{s.control.cancel_flag, {}};
-    auto sk = skeletonize(hole, hs, nullptr);
+  RegionToSkeletonSettings hs = s;
+  hs.control = JobControl{s.control.cancel_flag, {}};
+  for (std::size_t k = 0; k < holes.holes.size(); ++k) {
+    auto sk = skeletonize(hole_grid(grid, holes, k), hs, nullptr);
     if (!sk) return false;
     if (!sk->empty()) out.push_back(std::move(*sk));
   }
@@ -404,8 +451,16 @@ bool hole_skeletons(const RegionGrid& grid, const RegionToSkeletonSettings& s, s
 }  // namespace
 
 std::optional<Skeleton2D> grid_to_skeleton(const RegionGrid& grid, const RegionToSkeletonSettings& s) {
-  auto out = skeletonize(grid, s, nullptr);
-  if (out && !out->empty() && !hole_skeletons(grid, s, out->holes)) return std::nullopt;
+  RegionHoles holes = find_holes(grid);
+  std::optional<Skeleton2D> out;
+  if (holes.holes.empty()) {
+    out = skeletonize(grid, s, nullptr);
+  } else {
+    RegionGrid filled = grid;
+    fill_narrow_holes(filled, holes, s.min_hole_fraction);
+    out = skeletonize(filled, s, nullptr);
+    if (out && !out->empty() && !hole_skeletons(filled, holes, s, out->holes)) return std::nullopt;
+  }
   return out;
 }
 
@@ -428,14 +483,16 @@ std::optional<Skeleton2D> region_to_skeleton(const BrushRegion& region, const Re
   if (s.control.cancelled()) return std::nullopt;
   s.control.report(0.1f);
   if (grid.empty()) return Skeleton2D{};
+  RegionHoles holes = find_holes(grid);
+  const std::vector<uint8_t> filled = fill_narrow_holes(grid, holes, s.min_hole_fraction);
   std::optional<Skeleton2D> out;
   if (!s.exact_radii) {
     out = skeletonize(grid, s, nullptr);
   } else {
-    const StampIndex index(region, grid, s.raster.clip);
+    const StampIndex index(region, grid, s.raster.clip, filled);
     out = skeletonize(grid, s, &index);
   }
-  if (out && !out->empty() && !hole_skeletons(grid, s, out->holes)) return std::nullopt;
+  if (out && !out->empty() && !hole_skeletons(grid, holes, s, out->holes)) return std::nullopt;
   return out;
 }
 

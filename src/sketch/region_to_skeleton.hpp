@@ -25,8 +25,15 @@
 // radius), discs within 0.001 cell. Without exact_radii (and in grid_to_skeleton, which
 // has only the raster) a crossing is taken grid_boundary_offset_cells before the outside
 // cell centre: mean errors within 0.25 cell, worst cases ~0.65 cell.
-// Free ends are where the maximal disc touches the cap (skeleton_graph.hpp: trimming),
-// so a segment with that end radius closes the stroke with a hemispherical cap.
+// Free ends are where the maximal disc touches the cap (skeleton_graph.hpp: trimming,
+// then refine_point, which also walks an end the thinning stopped short of out to the cap
+// centre), so a segment with that end radius closes the stroke with a hemispherical cap.
+//
+// Holes (region_holes.hpp): after rasterising, a hole narrower than min_hole_fraction of
+// the band around it is filled as a gap between strokes (the sub-cell radius queries then
+// count it as paint too); every other hole is skeletonised on its own from the raster
+// and returned in Skeleton2D::holes, in the caller's unit, while the region's skeleton
+// loops around it.
 //
 // Outcomes: std::nullopt when settings.control is cancelled (checked between stages and
 // inside the thinning); an empty Skeleton2D (no points, component_count 0) when the
@@ -60,6 +67,9 @@ struct RegionToSkeletonSettings {
   float grid_boundary_offset_cells = 0.25f;
   float one_sided_offset_cells = 0.0f;
   SkeletonGraphSettings graph;  // prune fraction, simplification tolerances, in cells
+  // Holes narrower than this fraction of the band around them are filled as gaps between
+  // strokes (region_holes.hpp); the others get a skeleton each in Skeleton2D::holes.
+  float min_hole_fraction = 0.25f;
   JobControl control;
 };
 

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -54,23 +53,7 @@ struct Scene {
     if (!region) return {};
     std::vector<Shape> shapes;
     Shape& shape = test::apply_placement(shapes, place_region(region->region, kAspect, cam, {}));
-    ShapeField local;
-    TriMesh m = test::mesh_shape(shape, 0.0f, &local);
-    if (std::getenv("BS_DUMP")) {
-      const float wpp = world_per_px();
-      for (const PartGeometry& g : local.parts) {
-        std::printf("skeleton: %zu points, %zu segments\n", g.skeleton.points.size(), g.skeleton.segments.size());
-        for (std::size_t i = 0; i < g.skeleton.points.size(); ++i) {
-          const glm::vec3 w = g.points[i];
-          const glm::vec3 v = cam.project(w);
-          std::printf("  %2zu (%7.1f %7.1f) r %6.2f\n", i, v.x * kViewH * kAspect, v.y * kViewH, g.skeleton.radii[i] / wpp);
-        }
-        for (const auto& sg : g.skeleton.segments) std::printf("  [%u %u]", sg[0], sg[1]);
-        std::printf("\n");
-      }
-    }
-    if (field_out) *field_out = std::move(local);
-    return m;
+    return test::mesh_shape(shape, 0.0f, field_out);
   }
 };
 
@@ -161,6 +144,25 @@ float surface_along(const Field& f, glm::vec3 from, glm::vec3 dir, float max_d) 
   return 0.5f * (lo + hi);
 }
 
+// A cap, on the field (the mesh's vertices sample a cap only where lattice edges cross
+// it): from its centre (the painted end less r) along directions 0..90 degrees off the
+// outward axis, in the plane and out of it, where the field crosses the iso-value. reach:
+// (distance on the axis - r) / r; worst: max |distance - r| / r.
+void cap_shape(const Field& f, glm::vec3 centre, glm::vec3 out, float r, glm::vec3 plane_n, float& reach,
+               float& worst) {
+  const glm::vec3 side = glm::normalize(glm::cross(plane_n, out));
+  worst = 0.0f;
+  for (int k = 0; k <= 12; ++k) {
+    const float ang = 0.5f * kPi * float(k) / 12.0f;
+    for (glm::vec3 lateral : {side, -side, plane_n, -plane_n}) {
+      const glm::vec3 dir = std::cos(ang) * out + std::sin(ang) * lateral;
+      const float d = surface_along(f, centre, dir, 3.0f * r);
+      if (k == 0) reach = (d - r) / r;
+      worst = std::max(worst, std::abs(d - r) / r);
+    }
+  }
+}
+
 BandReport measure_band(const TriMesh& m, const Field& f, glm::vec3 a, glm::vec3 b, float r, glm::vec3 plane_n,
                         bool free_a) {
   BandReport rep;
@@ -188,24 +190,8 @@ BandReport measure_band(const TriMesh& m, const Field& f, glm::vec3 a, glm::vec3
     const Section s = section(m, a + u * t, u, plane_n, 2.5f * r);
     if (s.ok) rep.bend = std::max(rep.bend, std::abs(s.centre) / r);
   }
-  // The caps, on the field (the mesh's vertices sample a cap only where lattice edges
-  // cross it): from the cap centre (the painted end less r) along directions 0..90
-  // degrees off the axis, in the plane and out of it, where the field crosses the iso-value.
-  const glm::vec3 side = glm::normalize(glm::cross(plane_n, u));
-  auto cap = [&](glm::vec3 centre, glm::vec3 out, float& reach, float& worst) {
-    worst = 0.0f;
-    for (int k = 0; k <= 12; ++k) {
-      const float ang = 0.5f * kPi * float(k) / 12.0f;
-      for (glm::vec3 lateral : {side, -side, plane_n, -plane_n}) {
-        const glm::vec3 dir = std::cos(ang) * out + std::sin(ang) * lateral;
-        const float d = surface_along(f, centre, dir, 3.0f * r);
-        if (k == 0) reach = (d - r) / r;
-        worst = std::max(worst, std::abs(d - r) / r);
-      }
-    }
-  };
-  cap(b - u * r, u, rep.reach_b, rep.cap_b);
-  if (free_a) cap(a + u * r, -u, rep.reach_a, rep.cap_a);
+  cap_shape(f, b - u * r, u, r, plane_n, rep.reach_b, rep.cap_b);
+  if (free_a) cap_shape(f, a + u * r, -u, r, plane_n, rep.reach_a, rep.cap_a);
   return rep;
 }
 
@@ -264,23 +250,27 @@ TEST(ShapeFidelity, BandsPaintedBackAndForthStayStraightAndKeepTheirWidth) {
 }
 
 TEST(ShapeFidelity, SingleStrokesOfConstantWidthStayStraightWithRoundCaps) {
+  // Mouse (full pressure) and pen at a constant 0.6: radius = base * (0.25 + 0.75 p).
   for (float len : {100.0f, 200.0f, 500.0f}) {
     for (float angle : {0.0f, 0.45f, 1.5708f}) {
-      for (float brush : {12.0f, 30.0f}) {
-        Scene s;
-        s.brush(brush);
-        const glm::vec2 dir(std::cos(angle), std::sin(angle)), centre(640.0f, 400.0f);
-        const glm::vec2 p0 = centre - dir * (0.5f * len), p1 = centre + dir * (0.5f * len);
-        s.stroke({p0, p1});
-        ShapeField sf;
-        const TriMesh m = s.mesh(&sf);
-        char what[96];
-        std::snprintf(what, sizeof what, "stroke %.0f px r %.0f at %.2f", len, brush, angle);
-        expect_closed_genus(m, 0, what);
-        const glm::vec3 a = s.world(p0 - dir * brush), b = s.world(p1 + dir * brush);
-        const BandReport r = measure_band(m, sf.field, a, b, brush * s.world_per_px(), -s.cam.forward(), true);
-        print(what, r);
-        expect_band(r, what);
+      for (float base : {12.0f, 30.0f}) {
+        for (float pressure : {1.0f, 0.6f}) {
+          Scene s;
+          s.brush(base);
+          const float brush = base * BrushTool::pressure_scale(pressure);
+          const glm::vec2 dir(std::cos(angle), std::sin(angle)), centre(640.0f, 400.0f);
+          const glm::vec2 p0 = centre - dir * (0.5f * len), p1 = centre + dir * (0.5f * len);
+          s.stroke({p0, p1}, pressure);
+          ShapeField sf;
+          const TriMesh m = s.mesh(&sf);
+          char what[96];
+          std::snprintf(what, sizeof what, "stroke %.0f px r %.1f at %.2f", len, brush, angle);
+          expect_closed_genus(m, 0, what);
+          const glm::vec3 a = s.world(p0 - dir * brush), b = s.world(p1 + dir * brush);
+          const BandReport r = measure_band(m, sf.field, a, b, brush * s.world_per_px(), -s.cam.forward(), true);
+          print(what, r);
+          expect_band(r, what);
+        }
       }
     }
   }
@@ -318,51 +308,238 @@ TEST(ShapeFidelity, EachArmOfAConstantWidthYIsATubeOfThatWidth) {
     for (glm::vec2 t : tips) s.stroke({c, t});
     expect_y_arms(s, c, tips, brush, "Y three strokes");
   }
+  {  // A lopsided Y with the pen at a constant 0.7, in one pass from one arm's tip.
+    Scene s;
+    s.brush(30.0f);
+    const float r = 30.0f * BrushTool::pressure_scale(0.7f);
+    const std::vector<glm::vec2> lop = {{560.0f, 90.0f}, {330.0f, 560.0f}, {930.0f, 640.0f}};
+    s.stroke({lop[1], c, lop[0], c, lop[2]}, 0.7f);
+    expect_y_arms(s, c, lop, r, "Y pen one pass");
+  }
 }
 
-TEST(ShapeFidelity, CurvedBandKeepsItsWidthAlongTheArc) {
-  for (float brush : {16.0f, 28.0f}) {
+TEST(ShapeFidelity, CurvedBandKeepsItsWidthAlongTheArcAndEndsInRoundCaps) {
+  // Arcs of 140 degrees, skeleton radius 19 r down to 6 r: the tube keeps its width and
+  // stays on the painted arc (a convolution surface leans toward the concave side, and a
+  // chord of the simplified skeleton cuts inside the arc: part_skeleton.hpp).
+  struct Case {
+    float brush, R;
+  };
+  for (const Case& k : {Case{16.0f, 300.0f}, Case{28.0f, 300.0f}, Case{28.0f, 170.0f}}) {
     Scene s;
-    s.brush(brush);
-    const glm::vec2 c(640.0f, 560.0f);
-    const float R = 300.0f, a0 = 200.0f * kPi / 180.0f, a1 = 340.0f * kPi / 180.0f;
+    s.brush(k.brush);
+    const glm::vec2 c(640.0f, 600.0f);
+    const float R = k.R, a0 = 200.0f * kPi / 180.0f, a1 = 340.0f * kPi / 180.0f;
     std::vector<glm::vec2> arc;
-    for (int k = 0; k <= 64; ++k) {
-      const float a = a0 + (a1 - a0) * float(k) / 64.0f;
+    for (int i = 0; i <= 96; ++i) {
+      const float a = a0 + (a1 - a0) * float(i) / 96.0f;
       arc.push_back(c + R * glm::vec2(std::cos(a), std::sin(a)));
     }
     s.stroke(arc);
     ShapeField sf;
     const TriMesh m = s.mesh(&sf);
-    expect_closed_genus(m, 0, "arc");
-    const float wpp = s.world_per_px(), r = brush * wpp;
-    const glm::vec3 cw = s.world(c), pn = -s.cam.forward();
-    std::vector<float> hw;
-    float bend = 0.0f;
-    for (int k = 0; k <= 24; ++k) {
-      const float a = a0 + (a1 - a0) * (0.2f + 0.6f * float(k) / 24.0f);
+    char what[96];
+    std::snprintf(what, sizeof what, "arc R %.0f px, r %.0f px", R, k.brush);
+    expect_closed_genus(m, 0, what);
+    const float r = k.brush * s.world_per_px();
+    const glm::vec3 pn = -s.cam.forward();
+    auto tangent_at = [&](float a) {
       const glm::vec2 p = c + R * glm::vec2(std::cos(a), std::sin(a));
-      const glm::vec3 pw = s.world(p);
-      const glm::vec3 tangent = glm::normalize(s.world(p + glm::vec2(-std::sin(a), std::cos(a))) - pw);
-      const Section sec = section(m, pw, tangent, pn, 2.5f * r);
-      ASSERT_TRUE(sec.ok);
+      return glm::normalize(s.world(p + glm::vec2(-std::sin(a), std::cos(a))) - s.world(p));
+    };
+    std::vector<float> hw;
+    float bend = 0.0f, roundness = 0.0f;
+    for (int i = 0; i <= 24; ++i) {
+      const float a = a0 + (a1 - a0) * (0.2f + 0.6f * float(i) / 24.0f);
+      const Section sec = section(m, s.world(c + R * glm::vec2(std::cos(a), std::sin(a))), tangent_at(a), pn, 2.5f * r);
+      ASSERT_TRUE(sec.ok) << what;
       hw.push_back(sec.half_width);
       bend = std::max(bend, std::abs(sec.centre) / r);
-      if (std::getenv("BS_DUMP")) std::printf("   angle %.1f: centre %+.3f r half-width %.3f r\n", a * 180 / kPi, sec.centre / r, sec.half_width / r);
+      roundness = std::max(roundness, std::abs(sec.half_depth / sec.half_width - 1.0f));
     }
-    (void)cw;
     const auto [mn, mx] = std::minmax_element(hw.begin(), hw.end());
     double mean = 0.0;
     for (float w : hw) mean += w;
     mean /= double(hw.size());
-    std::printf("arc brush %.0f: width spread %.1f%% error %.1f%% centre offset %.3f r\n", brush,
-                100.0 * (*mx - *mn) / mean, 100.0 * std::abs(mean / r - 1.0), bend);
-    EXPECT_LE((*mx - *mn) / mean, 0.05);
-    EXPECT_NEAR(mean / r, 1.0, 0.05);
-    EXPECT_LE(bend, 0.05f);
+    // Caps: at each end of the stroke, along the arc's tangent there.
+    float reach0, cap0, reach1, cap1;
+    cap_shape(sf.field, s.world(arc.front()), -tangent_at(a0), r, pn, reach0, cap0);
+    cap_shape(sf.field, s.world(arc.back()), tangent_at(a1), r, pn, reach1, cap1);
+    std::printf("%-24s width spread %.1f%% error %.1f%% roundness %.1f%% off the arc %.3f r; caps reach %+.3f r "
+                "%+.3f r, worst %.3f r %.3f r\n",
+                what, 100.0 * (*mx - *mn) / mean, 100.0 * std::abs(mean / r - 1.0), 100.0f * roundness, bend, reach0,
+                reach1, cap0, cap1);
+    EXPECT_LE((*mx - *mn) / mean, 0.05) << what;
+    EXPECT_NEAR(mean / r, 1.0, 0.05) << what;
+    EXPECT_LE(roundness, 0.05f) << what;
+    EXPECT_LE(bend, 0.05f) << what;
+    EXPECT_LE(std::abs(reach0), 0.07f) << what;
+    EXPECT_LE(std::abs(reach1), 0.07f) << what;
+    EXPECT_LE(cap0, 0.07f) << what;
+    EXPECT_LE(cap1, 0.07f) << what;
   }
 }
 
 }  // namespace
 }  // namespace bs
 
+
+namespace bs {
+namespace {
+
+// Circle through pixel points, closed.
+std::vector<glm::vec2> px_circle(glm::vec2 c, float radius, int n = 96) {
+  std::vector<glm::vec2> pts;
+  for (int k = 0; k <= n; ++k) {
+    const float a = 2.0f * kPi * float(k) / float(n);
+    pts.push_back(c + radius * glm::vec2(std::cos(a), std::sin(a)));
+  }
+  return pts;
+}
+
+// The painted region (view units, last stamp wins), independent of the code under test.
+bool painted(const BrushRegion& region, glm::vec2 view_units) {
+  const auto& st = region.stamps();
+  for (std::size_t i = st.size(); i-- > 0;) {
+    const glm::vec2 d = view_units - st[i].center;
+    if (glm::dot(d, d) <= st[i].radius * st[i].radius) return !st[i].erase;
+  }
+  return false;
+}
+
+struct HoleReport {
+  float worst = 0.0f;  // max over directions of |field radius / painted radius - 1|
+  float mean = 0.0f;   // mean of field radius / painted radius
+  bool open = true;    // the field is below the iso-value at the hole's centre
+};
+
+// A painted hole around pixel point c: in 24 directions, where the painted region begins
+// (bisection in the stamps) and where the field rises through the iso-value in the
+// painting plane.
+HoleReport measure_hole(Scene& s, const BrushRegion& view_region, const Field& f, glm::vec2 c, float max_px) {
+  HoleReport rep;
+  const float aspect = kAspect;
+  auto view_units = [&](glm::vec2 p) { return glm::vec2(p.x / kViewH, p.y / kViewH); };
+  (void)aspect;
+  const float iso = float(scalis::kIso);
+  rep.open = f.value(s.world(c)) < iso;
+  int n = 0;
+  for (int k = 0; k < 24; ++k) {
+    const float a = 2.0f * kPi * float(k) / 24.0f;
+    const glm::vec2 d(std::cos(a), std::sin(a));
+    auto first = [&](auto&& in) {
+      float lo = 0.0f, hi = -1.0f;
+      for (float t = 0.5f; t <= max_px; t += 0.5f)
+        if (in(c + d * t)) {
+          hi = t;
+          break;
+        } else {
+          lo = t;
+        }
+      if (hi < 0.0f) return -1.0f;
+      for (int it = 0; it < 30; ++it) {
+        const float m = 0.5f * (lo + hi);
+        (in(c + d * m) ? hi : lo) = m;
+      }
+      return 0.5f * (lo + hi);
+    };
+    const float rp = first([&](glm::vec2 p) { return painted(view_region, view_units(p)); });
+    const float rf = first([&](glm::vec2 p) { return f.value(s.world(p)) > iso; });
+    if (rp <= 0.0f) continue;
+    const float q = rf < 0.0f ? 0.0f : rf / rp;
+    rep.worst = std::max(rep.worst, std::abs(q - 1.0f));
+    rep.mean += q;
+    ++n;
+  }
+  if (n) rep.mean /= float(n);
+  return rep;
+}
+
+// Commits the painter's region into a new shape; its view region, field and mesh.
+struct Made {
+  BrushRegion view_region;
+  ShapeField field;
+  TriMesh mesh;
+};
+Made make(Scene& s) {
+  Made m;
+  auto region = s.painter.commit();
+  EXPECT_TRUE(region.has_value());
+  if (!region) return m;
+  m.view_region = region->region;
+  std::vector<Shape> shapes;
+  Shape& shape = test::apply_placement(shapes, place_region(region->region, kAspect, s.cam, {}));
+  m.mesh = test::mesh_shape(shape, 0.0f, &m.field);
+  return m;
+}
+
+void expect_hole(const HoleReport& h, const char* what) {
+  std::printf("%-40s hole radius mean %.3f worst %.1f%% %s\n", what, h.mean, 100.0f * h.worst,
+              h.open ? "open" : "CLOSED");
+  EXPECT_TRUE(h.open) << what;
+  EXPECT_LE(h.worst, 0.10f) << what;
+}
+
+TEST(ShapeFidelity, RingsKeepTheirPaintedHoles) {
+  // The ring: 350 px across, holes from 90 px (about the band's own width) up,
+  // painted as concentric circles with the brush at half pressure; and rings of one wide
+  // stroke.
+  const glm::vec2 c(640.0f, 400.0f);
+  for (float hole_d : {90.0f, 120.0f, 170.0f, 230.0f}) {
+    Scene s;
+    s.brush(24.0f);  // half pressure: 24 * (0.25 + 0.75 / 2) = 15 px
+    const float r_brush = 15.0f, inner = 0.5f * hole_d, outer = 175.0f;
+    const int rings = int(std::ceil((outer - inner - 2.0f * r_brush) / (1.4f * r_brush))) + 1;
+    for (int k = 0; k < rings; ++k) {
+      const float rr = inner + r_brush + (outer - inner - 2.0f * r_brush) * float(k) / float(rings - 1);
+      s.stroke(px_circle(c, rr), 0.5f);
+    }
+    Made m = make(s);
+    char what[96];
+    std::snprintf(what, sizeof what, "ring 350 px, hole %.0f px", hole_d);
+    expect_closed_genus(m.mesh, 1, what);
+    expect_hole(measure_hole(s, m.view_region, m.field.field, c, 200.0f), what);
+  }
+  for (float brush : {30.0f, 45.0f}) {
+    Scene s;
+    s.brush(brush);
+    s.stroke(px_circle(c, 100.0f));
+    Made m = make(s);
+    char what[96];
+    std::snprintf(what, sizeof what, "ring of one stroke, brush %.0f px", brush);
+    expect_closed_genus(m.mesh, 1, what);
+    expect_hole(measure_hole(s, m.view_region, m.field.field, c, 150.0f), what);
+  }
+}
+
+TEST(ShapeFidelity, PlateWithTwoErasedHolesKeepsBoth) {
+  Scene s;
+  fill_rectangle(s, {640.0f, 400.0f}, {1.0f, 0.0f}, 620.0f, 300.0f, 30.0f, false);
+  // Two holes erased with the brush's eraser end: a circle stroke and a dab.
+  const glm::vec2 h1(480.0f, 400.0f), h2(790.0f, 380.0f);
+  s.brush(24.0f);
+  s.stroke(px_circle(h1, 12.0f, 24), 1.0f, true);
+  s.brush(45.0f);
+  s.stroke({h2, h2 + glm::vec2(1.0f, 0.0f)}, 1.0f, true);
+  Made m = make(s);
+  expect_closed_genus(m.mesh, 2, "plate");
+  expect_hole(measure_hole(s, m.view_region, m.field.field, h1, 200.0f), "plate, hole 1");
+  expect_hole(measure_hole(s, m.view_region, m.field.field, h2, 200.0f), "plate, hole 2");
+}
+
+TEST(ShapeFidelity, VesselWallWithAWindowKeepsIt) {
+  // A vessel seen from the side: a long band 180 px wide, a window erased in its wall.
+  Scene s;
+  fill_rectangle(s, {640.0f, 400.0f}, {1.0f, 0.0f}, 900.0f, 180.0f, 30.0f, true);
+  s.brush(16.0f);
+  const glm::vec2 w(600.0f, 400.0f);
+  s.stroke({w - glm::vec2(60.0f, 0.0f), w + glm::vec2(60.0f, 0.0f)}, 1.0f, true);
+  s.stroke({w + glm::vec2(-60.0f, 14.0f), w + glm::vec2(60.0f, 14.0f)}, 1.0f, true);
+  s.stroke({w + glm::vec2(-60.0f, -14.0f), w + glm::vec2(60.0f, -14.0f)}, 1.0f, true);
+  Made m = make(s);
+  expect_closed_genus(m.mesh, 1, "vessel window");
+  expect_hole(measure_hole(s, m.view_region, m.field.field, w, 200.0f), "vessel window");
+}
+
+}  // namespace
+}  // namespace bs

@@ -419,3 +419,91 @@ TEST(RegionToSkeleton, ReentrantCallFromProgressDoesNotDisturbTheOuterOne) {
 
 }  // namespace
 }  // namespace bs
+
+namespace bs {
+namespace {
+
+// A rectangle (centre c, unit direction d, length L, width W) filled the way a person
+// fills a band: one zigzag stroke of brush radius b, rows at most 1.4 b apart.
+BrushRegion zigzag_rectangle(glm::vec2 c, glm::vec2 d, float L, float W, float b) {
+  const glm::vec2 n(-d.y, d.x);
+  const int rows = std::max(2, int(std::ceil((W - 2.0f * b) / (1.4f * b))) + 1);
+  std::vector<glm::vec2> pts;
+  for (int k = 0; k < rows; ++k) {
+    const float off = -0.5f * W + b + (W - 2.0f * b) * float(k) / float(rows - 1);
+    glm::vec2 a = c + n * off - d * (0.5f * L - b), e = c + n * off + d * (0.5f * L - b);
+    if (k % 2) std::swap(a, e);
+    pts.push_back(a);
+    pts.push_back(e);
+  }
+  BrushRegion region;
+  region.add_stroke(pts, {}, b, 0.0f);
+  return region;
+}
+
+TEST(RegionToSkeleton, BandFilledBackAndForthIsOneStraightBranchToItsCapCentres) {
+  // The medial axis of a square end forks into the corners; whatever fork the thinning
+  // keeps, the skeleton must stay on the band's axis and end where the disc of the band's
+  // half-width touches the end (so a round cap reaches it).
+  Rng rng(31);
+  for (int t = 0; t < 10; ++t) {
+    const float W = 1.0f, h = 0.5f * W;
+    const float L = W * float(rng.uniform(2.0, 10.0));
+    const float a = float(rng.uniform(0.0, 3.14159));
+    const glm::vec2 d(std::cos(a), std::sin(a)), c(float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5)));
+    const Skeleton2D s = run(zigzag_rectangle(c, d, L, W, 0.22f * W));
+    EXPECT_EQ(count_junctions(s), 0) << "L " << L << " angle " << a;
+    ASSERT_EQ(count_degree(s, 1), 2) << "L " << L << " angle " << a;
+    const glm::vec2 n(-d.y, d.x);
+    const auto deg = degrees(s);
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+      EXPECT_LT(std::abs(glm::dot(s.points[i] - c, n)), 0.05f * h) << "L " << L << " angle " << a;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      if (deg[i] != 1) continue;
+      EXPECT_NEAR(std::abs(glm::dot(s.points[i] - c, d)), 0.5f * L - h, 0.07f * h) << "L " << L << " angle " << a;
+      EXPECT_NEAR(s.radii[i], h, 0.03f * h);
+    }
+  }
+}
+
+TEST(RegionToSkeleton, GapsBetweenStrokesAreFilledAndHolesKeptWithTheirSkeleton) {
+  const float R = 1.0f;
+  for (float hole : {0.04f, 0.07f, 0.3f, 0.45f}) {
+    // A disc of radius R with a hole of radius `hole` at its centre.
+    BrushRegion region;
+    region.add_stamp({{0.0f, 0.0f}, R, false});
+    region.add_stamp({{0.0f, 0.0f}, hole, true});
+    const Skeleton2D s = run(region);
+    // The band around the hole has half-width (R - hole) / 2.
+    const float band = 0.5f * (R - hole);
+    if (hole < RegionToSkeletonSettings{}.min_hole_fraction * band) {
+      EXPECT_TRUE(s.holes.empty()) << hole;
+      EXPECT_EQ(s.points.size(), 1u) << hole;  // filled: a disc again
+    } else {
+      ASSERT_EQ(s.holes.size(), 1u) << hole;
+      const Skeleton2D& h = s.holes[0];
+      ASSERT_EQ(h.points.size(), 1u) << hole;
+      EXPECT_LT(glm::length(h.points[0]), 0.1f * hole);
+      EXPECT_NEAR(h.radii[0], hole, 0.1f * hole);
+      EXPECT_EQ(s.segments.size(), s.points.size()) << hole;  // a loop around it
+    }
+  }
+  // Two holes, one a gap and one meant; and an elongated window's skeleton is a segment.
+  BrushRegion plate;
+  const glm::vec2 row[] = {{0.0f, 0.0f}, {6.0f, 0.0f}};
+  plate.add_stroke(row, {}, 1.5f, 0.0f);
+  plate.add_stamp({{1.5f, 0.0f}, 0.08f, true});
+  const glm::vec2 slot[] = {{3.5f, 0.0f}, {5.0f, 0.0f}};
+  plate.add_stroke(slot, {}, 0.5f, 0.0f, true);
+  const Skeleton2D p = run(plate);
+  ASSERT_EQ(p.holes.size(), 1u);
+  const Skeleton2D& w = p.holes[0];
+  ASSERT_EQ(w.segments.size(), 1u);
+  for (std::size_t i = 0; i < w.points.size(); ++i) {
+    EXPECT_NEAR(w.points[i].y, 0.0f, 0.05f);
+    EXPECT_NEAR(w.radii[i], 0.5f, 0.06f);
+  }
+}
+
+}  // namespace
+}  // namespace bs
