@@ -33,8 +33,12 @@ void place_stations(const Skeleton2D& hole, std::vector<Station>& st, std::vecto
     dir[s[0]] += d / len;
     dir[s[1]] -= d / len;
   }
-  auto count = [&](float spacing) {
-    std::size_t n = np;
+  // Stations at the vertices with their offsets (see below), then 3 per station along a
+  // segment; the spacing widens until that fits kMaxHoleStations or no segment has one.
+  std::size_t base = 0;
+  for (std::size_t v = 0; v < np; ++v) base += degree[v] == 0 ? 7 : degree[v] == 1 ? 6 : 3;
+  auto along = [&](float spacing) {
+    std::size_t n = 0;
     for (const auto& s : hole.segments) {
       const float len = glm::length(hole.points[s[1]] - hole.points[s[0]]);
       const float r = std::min(hole.radii[s[0]], hole.radii[s[1]]);
@@ -43,7 +47,7 @@ void place_stations(const Skeleton2D& hole, std::vector<Station>& st, std::vecto
     return n;
   };
   float spacing = kHoleStationSpacing;
-  while (3 * count(spacing) + 6 * np > std::size_t(kMaxHoleStations)) spacing *= 1.5f;
+  while (along(spacing) > 0 && base + 3 * along(spacing) > std::size_t(kMaxHoleStations)) spacing *= 1.5f;
   st.clear();
   edges.clear();
   // Axis stations, each with the local direction of the axis (zero for a lone point).

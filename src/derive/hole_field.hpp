@@ -7,8 +7,10 @@
 // axis, radii = distance to the painted boundary around it) is dug out with negative
 // primitives, fitted to it:
 //   - stations along the hole's axis, at most kHoleStationSpacing hole radii apart (its
-//     vertices, and points along its segments; at most kMaxHoleStations, spaced wider
-//     when there would be more);
+//     vertices, and points along its segments), and beside each, half a hole radius off
+//     the axis with half its radius (across it; around a free end also ahead and at 45
+//     degrees; all around a lone point), so the weights can vary across the hole too;
+//     spaced wider along the segments when there would be more than kMaxHoleStations;
 //   - at each station a shaft: a segment along the part's plane normal, of the station's
 //     hole radius, capped at both ends (a capsule: its field is its weight at one hole
 //     radius from its axis and fades within two more), reaching on either side as far as

@@ -28,7 +28,7 @@
 // its segment, which makes a constant-radius segment exactly a capsule whatever its
 // length (a short dab included). region_to_skeleton puts the end where the maximal disc
 // touches the painted cap, so the hemisphere reaches the painted tip.
-
+//
 // Holes: each hole of a part's region gets negative primitives fitted so that its
 // painted boundary is on the surface (derive/hole_field.hpp).
 //

@@ -26,8 +26,8 @@
 //      along the branch's direction at j, its discs reach at most
 //      min(corner_side_ratio * that excess, corner_forward_tolerance * r_j). The medial
 //      axis of a band's square end forks into its two corners; when thinning on the raster
-//      keeps only one of the two forks (a corner that is a little rounder, or squarer, than
-//      the other: always, for back-and-forth strokes), the axis runs on into the other
+//      keeps only one of the two forks (a corner a little rounder, or squarer, than the
+//      other, as back-and-forth strokes often leave them), the axis runs on into the other
 //      corner without a junction, and the band would bend there and narrow toward the
 //      corner's radius. Cut at the fork, the end is the disc that touches the square end,
 //      whose hemisphere reaches it. A tail that goes on along the branch (a tapering tip, a

@@ -481,11 +481,12 @@ void expect_hole(const HoleReport& h, const char* what) {
 }
 
 TEST(ShapeFidelity, RingsKeepTheirPaintedHoles) {
-  // The ring: 350 px across, holes from 90 px (about the band's own width) up,
+  // The ring: 350 px across, holes from 70 px (radius half the band's half-width:
+  // the smallest the acceptance keeps open) and 90 px (about the band's own width) up,
   // painted as concentric circles with the brush at half pressure; and rings of one wide
   // stroke.
   const glm::vec2 c(640.0f, 400.0f);
-  for (float hole_d : {90.0f, 120.0f, 170.0f, 230.0f}) {
+  for (float hole_d : {70.0f, 90.0f, 120.0f, 170.0f, 230.0f}) {
     Scene s;
     s.brush(24.0f);  // half pressure: 24 * (0.25 + 0.75 / 2) = 15 px
     const float r_brush = 15.0f, inner = 0.5f * hole_d, outer = 175.0f;
@@ -498,6 +499,13 @@ TEST(ShapeFidelity, RingsKeepTheirPaintedHoles) {
     char what[96];
     std::snprintf(what, sizeof what, "ring 350 px, hole %.0f px", hole_d);
     expect_closed_genus(m.mesh, 1, what);
+    {  // The band's cross-section, for the record: in-plane half-width and half-depth.
+      const float wpp = s.world_per_px(), mid = 0.5f * (inner + outer), half = 0.5f * (outer - inner);
+      const Section sec = section(m.mesh, s.world(c + glm::vec2(mid, 0.0f)), glm::vec3(0, 1, 0), -s.cam.forward(),
+                                  1.5f * half * wpp);
+      std::printf("%-40s band section: half-width %.3f, half-depth %.3f, middle %+.3f (of the painted half-width)\n",
+                  what, sec.half_width / (half * wpp), sec.half_depth / (half * wpp), sec.centre / (half * wpp));
+    }
     expect_hole(measure_hole(s, m.view_region, m.field.field, c, 200.0f), what);
   }
   for (float brush : {30.0f, 45.0f}) {
@@ -539,6 +547,25 @@ TEST(ShapeFidelity, VesselWallWithAWindowKeepsIt) {
   Made m = make(s);
   expect_closed_genus(m.mesh, 1, "vessel window");
   expect_hole(measure_hole(s, m.view_region, m.field.field, w, 200.0f), "vessel window");
+}
+
+TEST(ShapeFidelity, LongWigglyWindowStaysOpenAlongItsLength) {
+  // An erased zigzag slot in a broad plate: a hole whose own skeleton has many vertices
+  // (its radius, 26 px, is about 0.4 of the band around it: a meant hole).
+  Scene s;
+  fill_rectangle(s, {640.0f, 400.0f}, {1.0f, 0.0f}, 760.0f, 360.0f, 36.0f, false);
+  s.brush(26.0f);
+  std::vector<glm::vec2> zig;
+  for (int k = 0; k <= 8; ++k) zig.push_back({400.0f + 60.0f * float(k), k % 2 ? 370.0f : 430.0f});
+  s.stroke(zig, 1.0f, true);
+  Made m = make(s);
+  expect_closed_genus(m.mesh, 1, "wiggly window");
+  // Open along its whole length: below the iso-value on the slot's axis, in the plane.
+  int closed = 0;
+  for (std::size_t k = 0; k + 1 < zig.size(); ++k)
+    for (float t = 0.0f; t < 1.0f; t += 0.1f)
+      if (!(m.field.field.value(s.world(zig[k] + (zig[k + 1] - zig[k]) * t)) < float(scalis::kIso))) ++closed;
+  EXPECT_EQ(closed, 0);
 }
 
 }  // namespace
