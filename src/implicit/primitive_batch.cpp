@@ -168,6 +168,11 @@ void integrate2(const Primitive& s, const Window2& w, Body&& body) {
   }
 }
 
+// Caps (a free end's correction) and degenerate cones go through the one-point form.
+bool vectorised(const Primitive& s) {
+  return s.kind == Primitive::Kind::point || (s.kind == Primitive::Kind::segment && vector_window(s));
+}
+
 glm::dvec3 point_at(const double* x, const double* y, const double* z, std::size_t i) {
   return {x[i], y[i], z[i]};
 }
@@ -176,7 +181,7 @@ glm::dvec3 point_at(const double* x, const double* y, const double* z, std::size
 
 void add_primitive_values(const Primitive& s, std::size_t n, const double* x, const double* y, const double* z,
                           double* sum) {
-  const bool vec = s.kind == Primitive::Kind::point || vector_window(s);
+  const bool vec = vectorised(s);
   if (!vec) {
     for (std::size_t i = 0; i < n; ++i) sum[i] += primitive_value(s, point_at(x, y, z, i));
     return;
@@ -212,7 +217,7 @@ void add_primitive_value_gradients(const Primitive& s, std::size_t n, const doub
     gy[i] = g.y;
     gz[i] = g.z;
   };
-  const bool vec = s.kind == Primitive::Kind::point || vector_window(s);
+  const bool vec = vectorised(s);
   if (!vec) {
     for (std::size_t i = 0; i < n; ++i) one(i);
     return;
@@ -270,7 +275,7 @@ void add_primitive_bounds(const Primitive& s, std::size_t n, const double* lox, 
   const auto one = [&](std::size_t i) {
     primitive_bounds(s, {lox[i], loy[i], loz[i]}, {hix[i], hiy[i], hiz[i]}, lo[i], hi[i]);
   };
-  const bool vec = s.kind == Primitive::Kind::point || vector_window(s);
+  const bool vec = vectorised(s);
   if (!vec) {
     for (std::size_t i = 0; i < n; ++i) one(i);
     return;

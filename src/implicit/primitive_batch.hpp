@@ -10,7 +10,8 @@
 // NEON on ARM64, through the GCC/Clang vector extension), mostly without branches
 // (measured: 1.8x faster per point-primitive pair in isolation, the case-study vessel's
 // meshing 20% less CPU). The one cone whose window equation degenerates (1 - (3 dr/dt)^2
-// within 1e-12 of 0) goes through the one-point form.
+// within 1e-12 of 0) and the caps of free ends (few, one per end) go through the one-point
+// form.
 //
 // Points outside the primitive's support add nothing (an exact zero), so callers need not
 // filter them by the primitive's box first.

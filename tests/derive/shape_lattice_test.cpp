@@ -50,7 +50,11 @@ TEST(ShapeLattice, PaintingViewIsRecoveredFromTheStampsOrTheRecordedScale) {
   cam.distance = 130.0f;  // not the default view
   const float view_height = cam.world_per_view_height(cam.distance);
   Shape s = paint({test::polyline({{0.2f, 0.5f}, {0.8f, 0.5f}}, cam.aspect)}, cam);
-  // Full pressure: the stamps give the view's scale (to float rounding).
+  // Placement records the painting view's scale.
+  EXPECT_FLOAT_EQ(s.parts[0].view_height, view_height);
+  EXPECT_FLOAT_EQ(painting_pixel_size(s), view_height / kReferenceViewHeightPx);
+  // Not recorded (an older scene file), at full pressure: the stamps give it (to float rounding).
+  s.parts[0].view_height = 0.0f;
   EXPECT_NEAR(painting_pixel_size(s), view_height / kReferenceViewHeightPx, 1e-4f * view_height);
   // A recorded scale wins; the smallest part's pixel sets the shape's.
   s.parts[0].view_height = 2.0f * view_height;
@@ -59,8 +63,11 @@ TEST(ShapeLattice, PaintingViewIsRecoveredFromTheStampsOrTheRecordedScale) {
   close.view_height = 0.5f * view_height;
   s.parts.push_back(close);
   EXPECT_FLOAT_EQ(painting_pixel_size(s), 0.5f * view_height / kReferenceViewHeightPx);
-  // A light touch paints smaller stamps: the estimate is smaller, never larger.
-  const Shape light = paint({test::polyline({{0.2f, 0.5f}, {0.8f, 0.5f}}, cam.aspect)}, cam, 0.3f);
+  // A light touch paints smaller stamps: without the recorded scale the estimate is
+  // smaller, never larger.
+  Shape light = paint({test::polyline({{0.2f, 0.5f}, {0.8f, 0.5f}}, cam.aspect)}, cam, 0.3f);
+  EXPECT_FLOAT_EQ(painting_pixel_size(light), view_height / kReferenceViewHeightPx);
+  light.parts[0].view_height = 0.0f;
   EXPECT_LT(painting_pixel_size(light), view_height / kReferenceViewHeightPx);
   EXPECT_EQ(painting_pixel_size(Shape{}), 0.0f);
 }
