@@ -399,6 +399,7 @@ SupportTree analyse_supports(const Exemplar& ex, const SupportAnalysisSettings& 
     tree.frame_max = hi + pad;
     tree.note += "degenerate frame replaced by the strokes' bounding box. ";
   }
+  tree.extent = exemplar_extent(ex.strokes, tree.frame_min, tree.frame_max);
   const auto& el = tree.elements;
   const int ne = int(el.size());
   tree.lowest_support.assign(std::size_t(ne), -1);
@@ -587,23 +588,8 @@ SupportTree analyse_supports(const Exemplar& ex, const SupportAnalysisSettings& 
     s.kind = SupportKind::points;
     s.shape = SupportShape::point;
     s.children = pts;
-    const glm::vec2 fs = tree.frame_max - tree.frame_min;
-    s.density = float(pts.size()) / (fs.x * fs.y);
-    float nn_sum = 0;
-    int nn_count = 0;
-    for (int i : pts) {
-      float best = 1e30f;
-      for (int j : pts)
-        if (j != i) best = std::min(best, glm::length(el[std::size_t(i)].center - el[std::size_t(j)].center));
-      if (best < 1e29f) {
-        nn_sum += best;
-        ++nn_count;
-      }
-    }
-    // With one dot the Poisson-disk radius comes from the density alone (half the mean
-    // spacing of a Poisson process of that density).
-    const float nn_mean = nn_count ? nn_sum / float(nn_count) : 0.5f / std::sqrt(s.density);
-    s.min_distance = st.min_distance_ratio * nn_mean;
+    s.density = float(pts.size()) / tree.extent.area;
+    s.min_distance = std::sqrt(kPoissonPacking / s.density);
     std::vector<Item> its;
     for (int i : pts) its.push_back(item_of_element(el[std::size_t(i)]));
     build_support(s, its, false, 0.0f, false, 1.0f, 0.0f);

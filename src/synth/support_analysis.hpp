@@ -35,8 +35,12 @@
 // (bands of bands). Levels repeat until nothing merges (at most max_levels).
 //
 // Points (SupportKind::points). All point-like elements form one support with a spatial
-// density (count / frame area) and a Poisson-disk radius (min_distance_ratio * mean
-// nearest-neighbour distance). SIMPLIFICATION: dots are not chained into dotted lines.
+// density (count / area of the exemplar's own extent, exemplar_extent.hpp: not of the
+// frame, which is only where the dots were drawn) and a Poisson-disk radius
+// sqrt(kPoissonPacking / density): a near-maximal Poisson-disk sampling with that radius
+// has that density, so the field keeps the exemplar's spacing and its dot count per area.
+// SIMPLIFICATION: dots are not chained into dotted lines (a grid of dots continues as
+// blue noise at the grid's spacing, not as a grid).
 //
 // Root (SupportKind::root): the remaining top supports and the points support.
 //
@@ -56,8 +60,13 @@
 #include <glm/vec2.hpp>
 
 #include "synth/exemplar.hpp"
+#include "synth/exemplar_extent.hpp"
 
 namespace bs::synth {
+
+// Dots per r^2 of a near-maximal Poisson-disk sampling of radius r (Bridson's algorithm
+// with 30 tries per active point; random sequential packing saturates at about 0.70).
+inline constexpr float kPoissonPacking = 0.66f;
 
 struct StrokeElement {
   int stroke = -1;            // index into Exemplar::strokes
@@ -105,7 +114,7 @@ struct Support {
   std::vector<glm::vec2> child_coords;
   std::vector<float> child_angles;
   // points only
-  float density = 0.0f;       // children per unit frame area
+  float density = 0.0f;       // children per unit area of the exemplar's extent
   float min_distance = 0.0f;  // Poisson-disk radius
 };
 
@@ -121,7 +130,6 @@ struct SupportAnalysisSettings {
   float group_gap = 2.0f;         // x (mean item width + mean inner spacing), levels >= 2
   float band_regularity = 3.0f;   // max / min consecutive gap inside one band
   int max_levels = 4;
-  float min_distance_ratio = 0.5f;
 };
 
 struct SupportTree {
@@ -130,6 +138,7 @@ struct SupportTree {
   int root = -1;
   std::vector<int> lowest_support;      // per element: its chain or points support
   glm::vec2 frame_min{0.0f}, frame_max{1.0f};
+  ExemplarExtent extent;                // what the strokes cover (densities are per its area)
   std::string note;                     // what was skipped or repaired in the input
 };
 

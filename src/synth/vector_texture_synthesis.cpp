@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/rng.hpp"
+#include "synth/segment_grid.hpp"
 
 namespace bs::synth {
 namespace {
@@ -13,48 +14,11 @@ constexpr float kPi = std::numbers::pi_v<float>;
 constexpr float kMinAngleStd = 0.035f;   // 2 degrees
 constexpr float kMinLengthRelStd = 0.05f;
 constexpr float kMinLateralRel = 0.02f;  // x lg
+constexpr float kGapStepStd = 0.3f;      // a fibre alone on its line: std of the gap to its next copy, x the gap
+constexpr int kPhaseCandidates = 6;      // along phases tried per copy
+constexpr int kPoissonTries = 30;        // Bridson's k
 
 glm::vec2 dir_of(float a) { return {std::cos(a), std::sin(a)}; }
-
-struct Frame {
-  glm::vec2 o;
-  float angle;
-  glm::vec2 u() const { return dir_of(angle); }
-  glm::vec2 n() const { return {-std::sin(angle), std::cos(angle)}; }
-};
-
-// Length of the chord of the box [lo, hi] through c along d (0 when c is outside).
-float chord(glm::vec2 lo, glm::vec2 hi, glm::vec2 c, glm::vec2 d) {
-  float t0 = -1e30f, t1 = 1e30f;
-  for (int a = 0; a < 2; ++a) {
-    if (std::abs(d[a]) < 1e-12f) {
-      if (c[a] < lo[a] || c[a] > hi[a]) return 0.0f;
-      continue;
-    }
-    float ta = (lo[a] - c[a]) / d[a], tb = (hi[a] - c[a]) / d[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return std::max(0.0f, t1 - t0);
-}
-
-// Chords through a support's centre along and across it, scaled together so that their
-// product is the frame area: one element per (along chord x across chord) keeps the
-// exemplar's count per frame area whatever the support's angle in the frame.
-void density_chords(glm::vec2 lo, glm::vec2 hi, glm::vec2 c, glm::vec2 u, float& along, float& across) {
-  const glm::vec2 n{-u.y, u.x};
-  along = chord(lo, hi, c, u);
-  across = chord(lo, hi, c, n);
-  const float area = (hi.x - lo.x) * (hi.y - lo.y);
-  if (along > 0 && across > 0) {
-    const float k = std::sqrt(area / (along * across));
-    along *= k;
-    across *= k;
-  } else {
-    along = across = std::sqrt(area);
-  }
-}
 
 // Range of the domain's corners projected on d relative to o.
 void project_range(glm::vec2 lo, glm::vec2 hi, glm::vec2 o, glm::vec2 d, float& mn, float& mx) {
@@ -68,7 +32,7 @@ void project_range(glm::vec2 lo, glm::vec2 hi, glm::vec2 o, glm::vec2 d, float& 
   }
 }
 
-// q(p) of a support, extended by its end tangents outside the children's p range.
+// q(p) of a support's fit, extended by its end tangents outside the children's p range.
 float curve_at(const Support& s, float p) {
   const float* c = s.curve;
   const float a = s.ribbon.p_min, b = s.ribbon.p_max;
@@ -83,23 +47,98 @@ float curve_slope(const Support& s, float p) {
   return s.curve[1] + 2.0f * s.curve[2] * x;
 }
 
+// One lowest support (chain) of a top-level support, in the top-level support's frame:
+// a along its direction u, b across it (n).
+struct Track {
+  int chain = -1;
+  std::vector<int> elements;   // exemplar elements in along order
+  std::vector<glm::vec2> ab;   // their centres
+  std::vector<float> rel;      // their orientation relative to the track's tangent
+  float a_mean = 0.0f, b_mean = 0.0f;
+  float period = 1.0f, period_std = 0.0f;  // along, centre to centre
+  float offset_std = 0.0f;     // along scatter of the chain in its band
+  float lat_sigma = 0.0f, ang_sigma = 0.0f, len_rel = 0.0f;
+  float lg = 1.0f;             // mean element length
+  // A chain alone at the top follows its own fitted curve (extended by its end tangents);
+  // a chain in a band runs through its element centres and, outside them, parallel to
+  // the band, so that the band's fibres stay at their spacing across the whole domain.
+  const Support* fitted = nullptr;
+
+  float lateral(float a) const {
+    if (fitted) return curve_at(*fitted, a);
+    if (a <= ab.front().x) return ab.front().y;
+    if (a >= ab.back().x) return ab.back().y;
+    for (std::size_t k = 1; k < ab.size(); ++k)
+      if (a <= ab[k].x) {
+        const float t = (a - ab[k - 1].x) / std::max(ab[k].x - ab[k - 1].x, 1e-12f);
+        return ab[k - 1].y + t * (ab[k].y - ab[k - 1].y);
+      }
+    return ab.back().y;
+  }
+  float slope(float a) const { return fitted ? curve_slope(*fitted, a) : 0.0f; }
+};
+
+// A top-level support (band or lone chain) as the synthesis repeats it: its tracks in
+// lateral order and the period of its copies across the domain.
+struct Family {
+  int top = -1;
+  glm::vec2 origin{0.0f};
+  float angle = 0.0f;
+  glm::vec2 u{1.0f, 0.0f}, n{0.0f, 1.0f};
+  std::vector<Track> tracks;         // ascending b_mean
+  std::vector<float> gap, gap_std;   // between consecutive tracks (size tracks - 1)
+  float period = 1.0f;               // lateral, copy to copy
+  float copy_sigma = 0.0f;           // lateral jitter of a copy
+};
+
+struct Slot {
+  int element = -1;
+  glm::vec2 centre{0.0f};
+  float angle = 0.0f;
+  float scale = 1.0f;
+  bool exemplar = false;  // the exemplar's own stroke, placed as drawn
+};
+
 class Synthesizer {
 public:
   Synthesizer(const Exemplar& ex, const VectorTextureSettings& st, VectorTextureResult& out)
-      : m_ex(ex), m_st(st), m_out(out), m_tree(out.tree), m_rng(st.seed) {}
+      : m_ex(ex), m_st(st), m_out(out), m_tree(out.tree), m_rng(st.seed),
+        m_placed(out.domain_min, out.domain_max, neighbourhood_cell(out)) {
+    m_parent.assign(m_tree.supports.size(), -1);
+    for (std::size_t s = 0; s < m_tree.supports.size(); ++s) {
+      const Support& sp = m_tree.supports[s];
+      if (sp.kind == SupportKind::band || sp.kind == SupportKind::root)
+        for (int c : sp.children) m_parent[std::size_t(c)] = int(s);
+    }
+  }
 
   bool run() {
     const Support& root = m_tree.supports[std::size_t(m_tree.root)];
+    // Fibres aligned with nothing (chains of one element, no band), when there are
+    // several: their arrangement is a point process with the exemplar's spacing, not a
+    // support to extend (one alone is extended along its own line, as a support).
+    std::vector<int> unaligned;
+    for (int sid : root.children) {
+      const Support& s = m_tree.supports[std::size_t(sid)];
+      if (s.kind == SupportKind::chain && s.children.size() == 1) unaligned.push_back(sid);
+    }
+    if (unaligned.size() < 2) unaligned.clear();
     const std::size_t total = root.children.size();
     for (std::size_t t = 0; t < total; ++t) {
       if (m_st.job.cancelled()) return false;
       const int sid = root.children[t];
       Rng rng = m_rng.fork(std::uint64_t(sid) + 1);
       const Support& s = m_tree.supports[std::size_t(sid)];
-      if (s.kind == SupportKind::points)
-        emit_points(s, rng);
-      else
-        emit_top(sid, rng);
+      if (s.kind == SupportKind::points) {
+        emit_scatter(s.children, s.min_distance, true, rng);
+      } else if (std::find(unaligned.begin(), unaligned.end(), sid) == unaligned.end()) {
+        emit_family(make_family(sid), rng);
+      } else if (sid == unaligned.front()) {
+        std::vector<int> elements;
+        for (int u : unaligned) elements.push_back(m_tree.supports[std::size_t(u)].children[0]);
+        const float density = float(elements.size()) / m_tree.extent.area;
+        emit_scatter(elements, std::sqrt(kPoissonPacking / density), false, rng);
+      }
       if (m_st.job.cancelled()) return false;
       m_st.job.report(float(t + 1) / float(std::max<std::size_t>(total, 1)));
     }
@@ -110,9 +149,16 @@ public:
   bool hit_limit() const { return m_hit_limit; }
 
 private:
+  // The neighbourhood grid's cell: about twice the exemplar's spacing (the distances that
+  // matter between copies), at most 128 cells on the longer side.
+  static float neighbourhood_cell(const VectorTextureResult& out) {
+    const glm::vec2 size = out.domain_max - out.domain_min;
+    const float longer = std::max(size.x, size.y);
+    return std::max(2.0f * out.tree.extent.spacing, longer / 128.0f);
+  }
+
   float jit() const { return m_st.jitter; }
-  glm::vec2 fmin() const { return m_tree.frame_min; }
-  glm::vec2 fmax() const { return m_tree.frame_max; }
+  float diag() const { return glm::length(m_out.domain_max - m_out.domain_min); }
   bool full() {
     if (m_out.strokes.size() >= m_st.max_strokes) m_hit_limit = true;
     return m_hit_limit;
@@ -121,120 +167,273 @@ private:
     return p.x >= m_out.domain_min.x && p.x <= m_out.domain_max.x && p.y >= m_out.domain_min.y &&
            p.y <= m_out.domain_max.y;
   }
-
-  // A support's typical element length, for default spacings and floors.
-  float typical_length(const Support& s) const {
-    if (s.kind == SupportKind::chain) return std::max(s.ribbon.length_mean, 1e-6f);
-    float sum = 0;
-    int n = 0;
-    for (int c : s.children) {
-      sum += typical_length(m_tree.supports[std::size_t(c)]);
-      ++n;
-    }
-    return n ? sum / float(n) : 1.0f;
+  // The exemplar's own territory: inside its hull by more than a quarter spacing. What the
+  // person drew there is kept as drawn; nothing synthesized is added to it.
+  bool drawn_territory(glm::vec2 p) const {
+    const ExemplarExtent& e = m_tree.extent;
+    return !e.is_frame && e.inside_hull(p, 0.5f * e.pad);
   }
 
-  // Along period of a chain: its spacing, or for a chain of one the density chord.
-  float chain_period(const Support& s) const {
-    const float lg = std::max(s.ribbon.length_mean, 1e-6f);
-    float mu = s.ribbon.spacing_mean;
-    if (s.children.size() < 2) {
-      float along_chord, across_chord;
-      density_chords(fmin(), fmax(), s.origin, s.direction, along_chord, across_chord);
-      mu = std::max(1.05f * lg, along_chord);
-    }
-    return std::max(mu, std::max(0.05f * lg, 1e-4f * glm::length(fmax() - fmin())));
-  }
-  // The along period of the chains under a support (the first chain found).
-  float along_period(const Support& s) const {
-    if (s.kind == SupportKind::chain) return chain_period(s);
-    return s.children.empty() ? 0.0f : along_period(m_tree.supports[std::size_t(s.children[0])]);
-  }
-
-  void emit_top(int sid, Rng& rng) {
-    const Support& s = m_tree.supports[std::size_t(sid)];
-    float along_chord, across_chord;
-    density_chords(fmin(), fmax(), s.origin, s.direction, along_chord, across_chord);
-    float period;
-    if (s.kind == SupportKind::band) {
-      const float own = (s.ribbon.p_max - s.ribbon.p_min) + s.ribbon.spacing_mean;
-      period = std::max(own, across_chord);
-    } else {
-      period = across_chord;
-    }
-    const float lg = typical_length(s);
-    period = std::max({period, s.width_max - s.width_min, 0.05f * lg, 1e-4f * glm::length(fmax() - fmin())});
-    float lmin, lmax;
-    project_range(m_out.domain_min, m_out.domain_max, s.origin, s.normal, lmin, lmax);
-    const int j0 = int(std::floor((lmin - s.width_max) / period)) - 1;
-    const int j1 = int(std::ceil((lmax - s.width_min) / period)) + 1;
-    const float dup_sigma =
-        jit() * 0.25f * (s.kind == SupportKind::band ? std::max(s.ribbon.spacing_std, 0.2f * s.ribbon.spacing_mean)
-                                                     : 0.05f * period);
-    const float dup_angle = jit() * 0.5f * std::max(s.ribbon.angle_std, kMinAngleStd);
-    for (int j = j0; j <= j1 && !full(); ++j) {
-      if (m_st.job.cancelled()) return;
-      Frame f{s.origin + float(j) * period * s.normal, s.angle};
-      if (j != 0) {
-        f.o += float(rng.normal(0.0, dup_sigma)) * s.normal;
-        // A random along phase per copy, so copies do not line up into a lattice; the
-        // chains inside a band copy then share it (the band stays coherent).
-        f.o += float(rng.uniform(-0.5, 0.5)) * std::min(jit(), 1.0f) * along_period(s) * s.direction;
-        f.angle += float(rng.normal(0.0, dup_angle));
-      }
-      Rng sub = rng.fork(std::uint64_t(j - j0) + 17);
-      emit_support(sid, f, j == 0, sub.next_u64(), sub);
-    }
-  }
-
-  // step_seed: the along-step sequence shared by all chains of one top-level copy, so the
-  // fibres of a band advance together (the band stays a band when extended) while each
-  // adds its own small jitter.
-  void emit_support(int sid, const Frame& f, bool original, std::uint64_t step_seed, Rng& rng) {
+  void chains_under(int sid, std::vector<int>& out) const {
     const Support& s = m_tree.supports[std::size_t(sid)];
     if (s.kind == SupportKind::chain) {
-      emit_chain(sid, f, original, step_seed, rng);
+      out.push_back(sid);
       return;
     }
-    if (s.kind != SupportKind::band) return;
-    if (original) {
-      for (int c : s.children) {
-        const Support& cs = m_tree.supports[std::size_t(c)];
-        Rng sub = rng.fork(std::uint64_t(c) + 3);
-        emit_support(c, Frame{cs.origin, cs.angle}, true, step_seed, sub);
-        if (full()) return;
-      }
-      return;
-    }
-    // Regenerate the band's children in the new frame, templates in lateral order.
-    const std::size_t n = s.children.size();
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return s.child_coords[a].x < s.child_coords[b].x; });
-    const float mu = s.ribbon.spacing_mean, sigma = s.ribbon.spacing_std;
-    float p = s.ribbon.p_min + float(rng.normal(0.0, 0.5 * jit() * sigma));
-    const glm::vec2 fu = f.u(), fn = f.n();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i > 0) p += std::max(0.3f * mu, float(rng.normal(mu, jit() * sigma)));
-      const std::size_t t = order[i];
-      const int c = s.children[t];
+    for (int c : s.children) chains_under(c, out);
+  }
+  // The lowest band holding both supports.
+  int common_band(int a, int b) const {
+    std::vector<int> up;
+    for (int s = a; s >= 0; s = m_parent[std::size_t(s)]) up.push_back(s);
+    for (int s = b; s >= 0; s = m_parent[std::size_t(s)])
+      if (std::find(up.begin(), up.end(), s) != up.end()) return s;
+    return -1;
+  }
+
+  Family make_family(int top) const {
+    const Support& T = m_tree.supports[std::size_t(top)];
+    const ExemplarExtent& ext = m_tree.extent;
+    Family f;
+    f.top = top;
+    f.origin = T.origin;
+    f.angle = T.angle;
+    f.u = T.direction;
+    f.n = T.normal;
+    const bool lone = T.kind == SupportKind::chain;
+    std::vector<int> chains;
+    chains_under(top, chains);
+    for (int c : chains) {
       const Support& cs = m_tree.supports[std::size_t(c)];
-      const float q = curve_at(s, p) + float(rng.normal(0.0, jit() * s.ribbon.offset_std));
-      const float ang = f.angle + s.child_angles[t] + float(rng.normal(0.0, 0.5 * jit() * s.ribbon.angle_std));
-      // The band stores child centres; the child's frame origin sits at a fixed offset
-      // from that centre in the child's own frame.
-      const float mid = 0.5f * (cs.extent_min + cs.extent_max), midw = 0.5f * (cs.width_min + cs.width_max);
-      const glm::vec2 centre = f.o + p * fn + q * fu;
-      const glm::vec2 cu = dir_of(ang), cn{-cu.y, cu.x};
-      Frame cf{centre - mid * cu - midw * cn, ang};
-      Rng sub = rng.fork(std::uint64_t(i) + 5);
-      emit_support(c, cf, false, step_seed, sub);
-      if (full()) return;
+      Track t;
+      t.chain = c;
+      std::vector<std::size_t> order(cs.children.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::vector<glm::vec2> ab(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const glm::vec2 d = m_tree.elements[std::size_t(cs.children[k])].center - f.origin;
+        ab[k] = {glm::dot(d, f.u), glm::dot(d, f.n)};
+      }
+      std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return ab[x].x < ab[y].x; });
+      float lg = 0.0f;
+      for (std::size_t k : order) {
+        const StrokeElement& e = m_tree.elements[std::size_t(cs.children[k])];
+        t.elements.push_back(cs.children[k]);
+        t.ab.push_back(ab[k]);
+        t.rel.push_back(lone ? cs.child_angles[k] : axial_difference(e.angle, T.angle));
+        t.a_mean += ab[k].x;
+        t.b_mean += ab[k].y;
+        lg += e.length;
+      }
+      const float n = float(std::max<std::size_t>(t.elements.size(), 1));
+      t.a_mean /= n;
+      t.b_mean /= n;
+      t.lg = std::max(lg / n, 1e-6f);
+      if (lone) t.fitted = &cs;
+      const int parent = lone ? -1 : m_parent[std::size_t(c)];
+      const Support* band = parent >= 0 ? &m_tree.supports[std::size_t(parent)] : nullptr;
+      if (t.elements.size() >= 2) {
+        t.period = cs.ribbon.spacing_mean;
+        t.period_std = cs.ribbon.spacing_std;
+      } else {
+        // A fibre alone on its line: the next copy along follows after one spacing, the
+        // band's (the gap the exemplar shows between its neighbours) or the exemplar's.
+        const float g = band ? band->ribbon.spacing_mean : ext.spacing;
+        t.period = t.lg + g;
+        t.period_std = kGapStepStd * g;
+      }
+      t.period = std::max({t.period, 0.05f * t.lg, 1e-4f * diag()});
+      t.offset_std = band ? band->ribbon.offset_std : 0.0f;
+      t.lat_sigma = jit() * std::max(cs.ribbon.offset_std, kMinLateralRel * t.lg);
+      t.ang_sigma = jit() * std::max(cs.ribbon.angle_std, kMinAngleStd);
+      t.len_rel = jit() * std::max(cs.ribbon.length_std / t.lg, kMinLengthRelStd);
+      f.tracks.push_back(std::move(t));
+    }
+    std::sort(f.tracks.begin(), f.tracks.end(), [](const Track& x, const Track& y) { return x.b_mean < y.b_mean; });
+    float top_gaps = 0.0f, all_gaps = 0.0f;
+    int top_count = 0;
+    for (std::size_t k = 0; k < f.tracks.size(); ++k) {
+      if (k == 0) continue;
+      const float g = f.tracks[k].b_mean - f.tracks[k - 1].b_mean;
+      const int band = common_band(f.tracks[k - 1].chain, f.tracks[k].chain);
+      f.gap.push_back(g);
+      f.gap_std.push_back(band >= 0 ? m_tree.supports[std::size_t(band)].ribbon.spacing_std : 0.0f);
+      all_gaps += g;
+      if (band == top) {
+        top_gaps += g;
+        ++top_count;
+      }
+    }
+    const float range = f.tracks.back().b_mean - f.tracks.front().b_mean;
+    if (lone) {
+      // No lateral neighbour to measure: copies repeat so that the chain's fibre length
+      // per area is the exemplar's over its own extent.
+      const Track& t = f.tracks.front();
+      f.period = ext.area / (float(t.elements.size()) * t.period);
+      f.copy_sigma = 0.05f * f.period;
+    } else {
+      // The band repeats at its own spacing: the gap from its last fibre to the first of
+      // the next copy is the mean gap between its own children.
+      const float g = top_count ? top_gaps / float(top_count) : all_gaps / float(std::max<std::size_t>(f.gap.size(), 1));
+      f.period = range + g;
+      float sd = 0.0f;
+      for (float s : f.gap_std) sd += s;
+      sd /= float(std::max<std::size_t>(f.gap_std.size(), 1));
+      f.copy_sigma = 0.25f * std::max(sd, 0.2f * g);
+    }
+    f.period = std::max({f.period, 1.05f * range, 1e-4f * diag()});
+    return f;
+  }
+
+  // The slots of one track along the domain, in along order, without the exemplar's own
+  // elements. original: the extension of the exemplar's chain, from its first and last
+  // element outward (templates continue the chain's sequence both ways). Otherwise a copy
+  // at lateral place b (family frame) shifted by alpha along: its first slot where the
+  // chain's first element would be, then outward.
+  std::vector<Slot> plan_track(const Family& f, const Track& t, bool original, float b, float alpha, Rng& rng) const {
+    float amin, amax;
+    project_range(m_out.domain_min, m_out.domain_max, f.origin, f.u, amin, amax);
+    amin -= t.lg;
+    amax += t.lg;
+    const std::size_t n = t.elements.size();
+    auto make = [&](float a, std::size_t seq) {
+      const std::size_t k = seq % n;
+      const float ae = a - alpha;  // where the track's shape is read, in exemplar coordinates
+      const float lat = b + (t.lateral(ae) - t.b_mean) + float(rng.normal(0.0, t.lat_sigma));
+      Slot s;
+      s.element = t.elements[k];
+      s.centre = f.origin + a * f.u + lat * f.n;
+      s.angle = f.angle + std::atan(t.slope(ae)) + t.rel[k] + float(rng.normal(0.0, t.ang_sigma));
+      s.scale = std::clamp(float(rng.normal(1.0, t.len_rel)), 0.75f, 1.25f);
+      return s;
+    };
+    auto step = [&]() { return std::max(0.3f * t.period, t.period + jit() * t.period_std * float(rng.normal())); };
+    std::vector<Slot> fwd, back;
+    const float first = t.ab.front().x + alpha, last = original ? t.ab.back().x : first;
+    if (!original) fwd.push_back(make(first, 0));
+    std::size_t seq = original ? n : 1;
+    for (float a = last + step(); a <= amax && fwd.size() < m_st.max_strokes; a += step()) fwd.push_back(make(a, seq++));
+    // Backwards the sequence runs in reverse, continuing from the first element.
+    std::size_t k = 0;
+    for (float a = first - step(); a >= amin && back.size() < m_st.max_strokes; a -= step()) {
+      ++k;
+      back.push_back(make(a, (n - (k % n)) % n));
+    }
+    std::vector<Slot> out(back.rbegin(), back.rend());
+    if (original) {
+      // Keep the along order across the exemplar's own elements: an empty marker slot
+      // separates the two sides, so no gap is measured across the drawn chain.
+      out.push_back(Slot{});
+    }
+    out.insert(out.end(), fwd.begin(), fwd.end());
+    return out;
+  }
+
+  // How well a track's slots close the gaps of their neighbourhood: the largest distance
+  // from the middle of a gap between consecutive slots to the strokes already placed
+  // (smaller is better: a line's gaps face its neighbours' fibres, not their gaps, so gaps
+  // do not line up into empty lanes across lines and copies).
+  float open_gap(const std::vector<Slot>& slots, float cap) const {
+    float worst = 0.0f;
+    for (std::size_t k = 1; k < slots.size(); ++k) {
+      const Slot &s = slots[k - 1], &t = slots[k];
+      if (s.element < 0 || t.element < 0 || !in_domain(s.centre) || !in_domain(t.centre)) continue;
+      const StrokeElement &es = m_tree.elements[std::size_t(s.element)], &et = m_tree.elements[std::size_t(t.element)];
+      // The facing ends of the two support segments.
+      const glm::vec2 ds = dir_of(s.angle), dt = dir_of(t.angle), ax = t.centre - s.centre;
+      const glm::vec2 end_s = s.centre + (glm::dot(ds, ax) >= 0 ? 0.5f : -0.5f) * es.length * s.scale * ds;
+      const glm::vec2 end_t = t.centre - (glm::dot(dt, ax) >= 0 ? 0.5f : -0.5f) * et.length * t.scale * dt;
+      worst = std::max(worst, m_placed.clearance(0.5f * (end_s + end_t), cap));
+    }
+    return worst;
+  }
+
+  // Of kPhaseCandidates plans of one line (each from its own generator), the one with the
+  // lowest cost.
+  template <class Plan, class Cost>
+  std::vector<Slot> best_of(Rng& rng, Plan plan, Cost cost) const {
+    std::vector<Slot> best;
+    float best_cost = 0.0f;
+    for (int c = 0; c < kPhaseCandidates; ++c) {
+      Rng cand = rng.fork(std::uint64_t(c) + 1);
+      std::vector<Slot> slots = plan(cand);
+      const float x = cost(slots);
+      if (c == 0 || x < best_cost) {
+        best_cost = x;
+        best = std::move(slots);
+      }
+    }
+    return best;
+  }
+
+  void emit_family(const Family& f, Rng& rng) {
+    float lmin, lmax;
+    project_range(m_out.domain_min, m_out.domain_max, f.origin, f.n, lmin, lmax);
+    const float b0 = f.tracks.front().b_mean, b1 = f.tracks.back().b_mean;
+    float lg = 0.0f;
+    for (const Track& t : f.tracks) lg = std::max(lg, t.lg);
+    const int j0 = int(std::floor((lmin - b1 - lg) / f.period)) - 1;
+    const int j1 = int(std::ceil((lmax - b0 + lg) / f.period)) + 1;
+    const float cap = 2.0f * std::max(m_tree.extent.spacing, 1e-6f);
+    // The exemplar's own copy (j = 0): its strokes as drawn, then each chain extended.
+    std::vector<int> cluster(f.tracks.size());
+    for (std::size_t k = 0; k < f.tracks.size() && !full(); ++k) {
+      cluster[k] = m_next_cluster++;
+      for (int el : f.tracks[k].elements) {
+        const StrokeElement& e = m_tree.elements[std::size_t(el)];
+        if (!full()) place_clone(e, {el, e.center, e.angle, 1.0f, true}, cluster[k], f.tracks[k].chain);
+      }
+    }
+    Rng own = rng.fork(3);
+    for (std::size_t k = 0; k < f.tracks.size() && !full(); ++k) {
+      const Track& t = f.tracks[k];
+      Rng sub = own.fork(std::uint64_t(k) + 1);
+      emit_slots(best_of(
+                     sub, [&](Rng& r) { return plan_track(f, t, true, t.b_mean, 0.0f, r); },
+                     [&](const std::vector<Slot>& s) { return open_gap(s, cap); }),
+                 t.chain, cluster[k]);
+    }
+    // Copies outward from it, each line placed against what is already there.
+    std::vector<int> order;
+    for (int r = 1; r <= std::max(-j0, j1); ++r)
+      for (int j : {r, -r})
+        if (j >= j0 && j <= j1) order.push_back(j);
+    for (const int j : order) {
+      if (full() || m_st.job.cancelled()) return;
+      Rng copy_rng = rng.fork(std::uint64_t(j - j0) + 17);
+      // Lateral places regenerated from the exemplar's gaps, each with the spread of the
+      // band that joins the two neighbours (fine gaps stay fine, coarse ones coarse).
+      float b = float(j) * f.period + b0 + float(copy_rng.normal(0.0, jit() * f.copy_sigma));
+      for (std::size_t k = 0; k < f.tracks.size() && !full(); ++k) {
+        if (k > 0)
+          b += std::max(0.3f * f.gap[k - 1], f.gap[k - 1] + float(copy_rng.normal(0.0, jit() * f.gap_std[k - 1])));
+        const Track& t = f.tracks[k];
+        Rng sub = copy_rng.fork(std::uint64_t(k) + 5);
+        // Each line's along phase is free (uniform over its period), chosen against its
+        // neighbours so that its gaps face their fibres instead of their gaps.
+        emit_slots(best_of(
+                       sub,
+                       [&](Rng& r) {
+                         const float alpha = float(r.uniform(-0.5, 0.5)) * std::min(jit(), 1.0f) * t.period;
+                         return plan_track(f, t, false, b, alpha, r);
+                       },
+                       [&](const std::vector<Slot>& s) { return open_gap(s, cap); }),
+                   t.chain, -1);
+      }
     }
   }
 
-  void place_clone(const StrokeElement& e, glm::vec2 centre, float angle, float scale, int cluster, int sid) {
+  // cluster < 0: a new chain instance (its own cluster id, taken when a slot is placed).
+  void emit_slots(const std::vector<Slot>& slots, int sid, int cluster) {
+    for (const Slot& s : slots) {
+      if (full()) return;
+      if (s.element < 0 || !in_domain(s.centre) || drawn_territory(s.centre)) continue;
+      if (cluster < 0) cluster = m_next_cluster++;
+      place_clone(m_tree.elements[std::size_t(s.element)], s, cluster, sid);
+    }
+  }
+
+  void place_clone(const StrokeElement& e, const Slot& slot, int cluster, int sid) {
     const ExemplarStroke& src = m_ex.strokes[std::size_t(e.stroke)];
     SynthStroke out;
     out.color = src.color;
@@ -242,101 +441,36 @@ private:
     out.cluster = cluster;
     out.source_support = sid;
     out.source_stroke = e.stroke;
-    const float da = angle - e.angle;
+    const float da = slot.angle - e.angle;
     const float c = std::cos(da), s = std::sin(da);
     out.points.reserve(src.points.size());
     for (auto& p : src.points) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-      const glm::vec2 d = (p - e.center) * scale;
-      out.points.push_back(centre + glm::vec2(c * d.x - s * d.y, s * d.x + c * d.y));
+      if (slot.exemplar) {
+        out.points.push_back(p);
+        continue;
+      }
+      const glm::vec2 d = (p - e.center) * slot.scale;
+      out.points.push_back(slot.centre + glm::vec2(c * d.x - s * d.y, s * d.x + c * d.y));
     }
-    out.support_length = e.length * scale;
-    out.support_center = centre;
-    out.direction = dir_of(angle);
+    out.support_length = e.length * slot.scale;
+    out.support_center = slot.centre;
+    out.direction = dir_of(slot.angle);
+    const glm::vec2 half = 0.5f * out.support_length * out.direction;
+    m_placed.add(slot.centre - half, slot.centre + half);
     m_out.strokes.push_back(std::move(out));
   }
 
-  void emit_chain(int sid, const Frame& f, bool original, std::uint64_t step_seed, Rng& rng) {
-    const Support& s = m_tree.supports[std::size_t(sid)];
-    const int cluster = m_next_cluster++;
-    const std::size_t n = s.children.size();
-    const float lg = std::max(s.ribbon.length_mean, 1e-6f);
-    const float mu = chain_period(s);
-    const float sigma = n < 2 ? 0.1f * mu : s.ribbon.spacing_std;
-    const float lat_sigma = jit() * std::max(s.ribbon.offset_std, kMinLateralRel * lg);
-    const float ang_sigma = jit() * std::max(s.ribbon.angle_std, kMinAngleStd);
-    const float len_rel = jit() * std::max(s.ribbon.length_std / lg, kMinLengthRelStd);
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[i] = i;
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return s.child_coords[a].x < s.child_coords[b].x; });
-    const glm::vec2 fu = f.u(), fn = f.n();
-    float amin, amax;
-    project_range(m_out.domain_min, m_out.domain_max, f.o, fu, amin, amax);
-    amin -= lg;
-    amax += lg;
-
-    auto place_slot = [&](float p, std::size_t seq) {
-      const std::size_t t = order[seq % n];
-      const StrokeElement& e = m_tree.elements[std::size_t(s.children[t])];
-      const float q = curve_at(s, p) + float(rng.normal(0.0, lat_sigma));
-      const float tangent = f.angle + std::atan(curve_slope(s, p));
-      const float ang = tangent + s.child_angles[t] + float(rng.normal(0.0, ang_sigma));
-      const float scale = std::clamp(float(rng.normal(1.0, len_rel)), 0.75f, 1.25f);
-      const glm::vec2 c = f.o + p * fu + q * fn;
-      if (in_domain(c) && !full()) place_clone(e, c, ang, scale, cluster, sid);
-    };
-    // Shared part of each step from the copy's sequence (forward and backward streams),
-    // plus an individual tenth of it.
-    Rng fwd(step_seed), bwd(step_seed ^ 0x9e3779b97f4a7c15ULL);
-    bool forward = true;
-    auto step = [&]() {
-      Rng& shared = forward ? fwd : bwd;
-      const float d = float(shared.normal(0.0, jit() * sigma)) + float(rng.normal(0.0, 0.1 * jit() * sigma));
-      return std::max(0.3f * mu, mu + d);
-    };
-
-    if (original) {
-      for (std::size_t i = 0; i < n && !full(); ++i) {
-        const StrokeElement& e = m_tree.elements[std::size_t(s.children[i])];
-        place_clone(e, e.center, e.angle, 1.0f, cluster, sid);
-      }
-      float p = s.ribbon.p_max;
-      std::size_t seq = n;
-      while (!full() && (p += step()) <= amax) place_slot(p, seq++);
-      p = s.ribbon.p_min;
-      forward = false;
-      // Backwards the sequence runs in reverse, continuing from the first element.
-      std::size_t back = 0;
-      while (!full() && (p -= step()) >= amin) {
-        ++back;
-        place_slot(p, (n - (back % n)) % n);
-      }
-      return;
-    }
-    // The copy's frame already carries its along phase (random per top-level copy);
-    // here only the chain's own spacing jitter.
-    const float p0 = s.ribbon.p_min + float(rng.normal(0.0, 0.5 * jit() * sigma));
-    std::size_t seq = 0;
-    float p = p0;
-    place_slot(p, seq++);
-    while (!full() && (p += step()) <= amax) place_slot(p, seq++);
-    p = p0;
-    forward = false;
-    std::size_t back = 0;
-    while (!full() && (p -= step()) >= amin) {
-      ++back;
-      place_slot(p, (n - (back % n)) % n);
-    }
-  }
-
-  void emit_points(const Support& s, Rng& rng) {
+  // Bridson's Poisson-disk sampling of radius r grown from the given exemplar elements
+  // (placed as drawn), each new sample a clone of one of them picked at random. At the
+  // radius sqrt(kPoissonPacking / density) the near-maximal sampling has the exemplar's
+  // density over its own extent, and no hole in it is much wider than r. Dots get any
+  // rotation (they are isotropic); fibres keep their template's orientation, jittered.
+  void emit_scatter(const std::vector<int>& elements, float radius, bool isotropic, Rng& rng) {
+    if (elements.empty()) return;
     const glm::vec2 lo = m_out.domain_min, hi = m_out.domain_max;
     const glm::vec2 size = hi - lo;
-    const glm::vec2 fs = fmax() - fmin();
-    const double target = double(s.density) * (double(size.x) * double(size.y) - double(fs.x) * double(fs.y)) +
-                          double(s.children.size());
-    const float r = std::max(s.min_distance, 1e-6f * glm::length(size));
+    const float r = std::max(std::isfinite(radius) ? radius : 0.0f, 1e-5f * glm::length(size));
     const float cell = r / std::sqrt(2.0f);
     const int gx = std::clamp(int(std::ceil(size.x / cell)), 1, 4096), gy = std::clamp(int(std::ceil(size.y / cell)), 1, 4096);
     const float cx = size.x / float(gx), cy = size.y / float(gy);
@@ -360,30 +494,44 @@ private:
       cell_of(p, i, j);
       grid[std::size_t(j) * std::size_t(gx) + std::size_t(i)].push_back(p);
     };
-    std::size_t count = 0;
-    for (int c : s.children) {
+    float length_mean = 0.0f, length_var = 0.0f;
+    for (int c : elements) length_mean += m_tree.elements[std::size_t(c)].length;
+    length_mean /= float(elements.size());
+    for (int c : elements) length_var += std::pow(m_tree.elements[std::size_t(c)].length - length_mean, 2.0f);
+    const float len_rel =
+        jit() * std::max(std::sqrt(length_var / float(elements.size())) / std::max(length_mean, 1e-6f), kMinLengthRelStd);
+    std::vector<glm::vec2> active;
+    for (int c : elements) {
       const StrokeElement& e = m_tree.elements[std::size_t(c)];
       if (full()) return;
-      place_clone(e, e.center, e.angle, 1.0f, m_next_cluster++, int(&s - m_tree.supports.data()));
+      place_clone(e, {c, e.center, e.angle, 1.0f, true}, m_next_cluster++, m_tree.lowest_support[std::size_t(c)]);
       insert(e.center);
-      ++count;
+      active.push_back(e.center);
     }
-    const float len_rel = jit() * std::max(s.ribbon.length_std / std::max(s.ribbon.length_mean, 1e-6f), kMinLengthRelStd);
-    const std::size_t attempts = std::size_t(30.0 * target) + 100;
-    const int sid = int(&s - m_tree.supports.data());
-    for (std::size_t a = 0; a < attempts && double(count) < target && !full(); ++a) {
-      if ((a & 1023) == 0 && m_st.job.cancelled()) return;
-      const glm::vec2 p{lo.x + float(rng.uniform()) * size.x, lo.y + float(rng.uniform()) * size.y};
-      // The exemplar frame already holds the drawn dots: it is reproduced as drawn.
-      if (p.x >= fmin().x && p.x <= fmax().x && p.y >= fmin().y && p.y <= fmax().y) continue;
-      if (!free_at(p)) continue;
-      insert(p);
-      ++count;
-      const StrokeElement& e = m_tree.elements[std::size_t(s.children[rng.below(std::uint32_t(s.children.size()))])];
-      // Dots are isotropic by definition: any rotation is as faithful as another.
-      const float ang = e.angle + float(rng.uniform(-kPi, kPi)) * std::min(jit(), 1.0f);
-      const float scale = std::clamp(float(rng.normal(1.0, len_rel)), 0.75f, 1.25f);
-      place_clone(e, p, ang, scale, m_next_cluster++, sid);
+    for (std::size_t iter = 0; !active.empty() && !full(); ++iter) {
+      if ((iter & 1023) == 0 && m_st.job.cancelled()) return;
+      const std::size_t at = rng.below(std::uint32_t(active.size()));
+      const glm::vec2 p = active[at];
+      bool found = false;
+      for (int t = 0; t < kPoissonTries && !found; ++t) {
+        // Uniform over the annulus [r, 2r] around p.
+        const float rad = r * std::sqrt(float(rng.uniform(1.0, 4.0)));
+        const glm::vec2 q = p + rad * dir_of(float(rng.uniform(0.0, 2.0 * kPi)));
+        if (!in_domain(q) || drawn_territory(q) || !free_at(q)) continue;
+        insert(q);
+        active.push_back(q);
+        found = true;
+        const int c = elements[rng.below(std::uint32_t(elements.size()))];
+        const StrokeElement& e = m_tree.elements[std::size_t(c)];
+        const float ang = isotropic ? e.angle + float(rng.uniform(-kPi, kPi)) * std::min(jit(), 1.0f)
+                                    : e.angle + float(rng.normal(0.0, jit() * kMinAngleStd));
+        const float scale = std::clamp(float(rng.normal(1.0, len_rel)), 0.75f, 1.25f);
+        place_clone(e, {c, q, ang, scale, false}, m_next_cluster++, m_tree.lowest_support[std::size_t(c)]);
+      }
+      if (!found) {
+        active[at] = active.back();
+        active.pop_back();
+      }
     }
   }
 
@@ -392,6 +540,8 @@ private:
   VectorTextureResult& m_out;
   const SupportTree& m_tree;
   Rng m_rng;
+  SegmentGrid m_placed;          // support segments of every stroke placed so far
+  std::vector<int> m_parent;     // per support: the band (or root) holding it
   int m_next_cluster = 0;
   bool m_hit_limit = false;
 };

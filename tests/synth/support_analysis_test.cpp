@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "synth_fixtures.hpp"
+#include "util/field_statistics.hpp"
 
 namespace bs::synth {
 namespace {
@@ -101,8 +102,18 @@ TEST(SupportAnalysis, DotsAreAPointSupportWithTheirDensity) {
   ASSERT_EQ(root_of(t).children.size(), 1u);
   const Support& p = t.supports[std::size_t(root_of(t).children[0])];
   EXPECT_EQ(p.kind, SupportKind::points);
-  EXPECT_NEAR(p.density, 16.0f, 1e-3f);
-  EXPECT_GT(p.min_distance, 0.05f);  // half the mean nn distance, which is > 0.15
+  // 16 dots over the area they cover (hull padded by half their spacing), measured here
+  // independently: not over the frame.
+  std::vector<::bs::test::Polyline> lines;
+  for (auto& s : sparse_dots().strokes) lines.push_back(s.points);
+  const auto extent = ::bs::test::exemplar_extent(lines, {0.0f, 0.0f}, {1.0f, 1.0f});
+  EXPECT_NEAR(t.extent.area, extent.area, 1e-4f);
+  EXPECT_NEAR(t.extent.spacing, extent.spacing, 1e-5f);
+  EXPECT_NEAR(p.density, 16.0f / extent.area, 1e-3f);
+  // The Poisson-disk radius of that density, below the closest pair (> 0.15 apart).
+  EXPECT_NEAR(p.min_distance, std::sqrt(kPoissonPacking / p.density), 1e-5f);
+  EXPECT_GT(p.min_distance, 0.1f);
+  EXPECT_LT(p.min_distance, 0.25f);
 }
 
 TEST(SupportAnalysis, BadInputHasADefinedOutcome) {

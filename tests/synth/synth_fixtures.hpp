@@ -146,3 +146,85 @@ inline Exemplar grouped_fibres(int groups = 3, int per = 3, float fine = 0.06f, 
 }
 
 }  // namespace bs::synth::test
+
+namespace bs::synth::test {
+
+// Exemplars that do not fill their unit frame (issue: the frame is where the user
+// sketches, not the texture's tile) and ones drawn to its edges.
+
+// Five parallel fibres in a corner region of the frame: a family off-centre.
+inline Exemplar parallel_off_centre() { 
+  Exemplar ex = parallel_fibres(0.3f, 5, 0.07f, 0.3f, 17);
+  for (auto& s : ex.strokes)
+    for (auto& p : s.points) p = glm::vec2(0.32f, 0.4f) + 0.8f * (p - glm::vec2(0.5f));
+  return ex;
+}
+
+// Two families crossing over one patch a quarter of the frame wide.
+inline Exemplar crossing_small() {
+  Exemplar a = parallel_fibres(0.2f, 5, 0.06f, 0.26f, 21);
+  Exemplar b = parallel_fibres(0.2f + 1.5f, 5, 0.06f, 0.26f, 22);
+  for (auto& s : b.strokes) a.strokes.push_back(s);
+  return a;
+}
+
+// A few curved fibres, concentric arcs, in the middle of the frame.
+inline Exemplar curved_small() {
+  Exemplar ex;
+  const glm::vec2 centre{0.5f, 0.1f};
+  for (int i = 0; i < 4; ++i) {
+    const float R = 0.35f + 0.06f * float(i);
+    ExemplarStroke s;
+    const float half = 0.16f / R;
+    for (int k = 0; k < 16; ++k) {
+      const float a = 0.5f * kPi - half + 2.0f * half * float(k) / 15.0f;
+      s.points.push_back(centre + R * glm::vec2(std::cos(a), std::sin(a)));
+    }
+    s.width = 0.01f;
+    ex.strokes.push_back(s);
+  }
+  return ex;
+}
+
+inline ExemplarStroke dot_stroke(glm::vec2 p, float r = 0.01f) {
+  ExemplarStroke s;
+  for (int k = 0; k <= 8; ++k) {
+    const float a = 2.0f * kPi * float(k) / 8.0f;
+    s.points.push_back(p + r * glm::vec2(std::cos(a), std::sin(a)));
+  }
+  s.width = 0.01f;
+  return s;
+}
+
+// A 4 x 4 grid of dots, spacing 0.08, off-centre.
+inline Exemplar dot_grid() {
+  Exemplar ex;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) ex.strokes.push_back(dot_stroke({0.45f + 0.08f * float(i), 0.35f + 0.08f * float(j)}));
+  return ex;
+}
+
+// A few fibres of varied orientation spread over the whole frame: sparse on purpose.
+inline Exemplar sparse_spread() {
+  Exemplar ex;
+  const glm::vec2 c[6] = {{0.2f, 0.2f}, {0.75f, 0.25f}, {0.5f, 0.5f}, {0.2f, 0.8f}, {0.8f, 0.78f}, {0.45f, 0.9f}};
+  const float a[6] = {0.3f, 1.2f, 2.4f, 0.9f, 2.9f, 0.1f};
+  for (int i = 0; i < 6; ++i) ex.strokes.push_back(line_stroke(c[i], a[i], 0.25f, 0.01f));
+  return ex;
+}
+
+// One fibre, off-centre.
+inline Exemplar single_stroke() {
+  Exemplar ex;
+  ex.strokes.push_back(line_stroke({0.4f, 0.55f}, 0.7f, 0.35f, 0.01f));
+  return ex;
+}
+
+// Parallel fibres drawn from one edge of the frame to the other.
+inline Exemplar edge_to_edge() {
+  Exemplar ex;
+  for (int i = 0; i < 6; ++i) ex.strokes.push_back(line_stroke({0.5f, 0.1f + 0.16f * float(i)}, 0.05f, 1.0f, 0.01f));
+  return ex;
+}
+
+}  // namespace bs::synth::test

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "synth_fixtures.hpp"
+#include "util/field_statistics.hpp"
 
 namespace bs::synth {
 namespace {
@@ -15,7 +16,8 @@ using namespace test;
 constexpr double kHistL1 = 0.35;        // L1 of 18-bin normalised orientation histograms (max 2)
 constexpr double kLengthMeanRel = 0.10; // |mean_synth - mean_ex| / mean_ex
 constexpr double kLengthStdAbs = 0.10;  // |std_synth - std_ex| / mean_ex
-constexpr double kDensityRel = 0.30;    // |density - exemplar density| / exemplar density, averaged windows
+constexpr double kDensityRel = 0.30;    // |stroke length in a frame-sized window - mean over windows| / mean
+constexpr double kDensityMin = 0.7, kDensityMax = 1.4;  // count per area / the exemplar's over its extent
 constexpr double kCollinear = 0.15;     // lateral RMS of a cluster's centres / mean stroke length
 
 struct Case {
@@ -111,21 +113,35 @@ TEST(VectorTextureSynthesis, LengthDistributionMatches) {
   }
 }
 
+// Density is the exemplar's over its own extent (the area its strokes cover, padded by
+// half their spacing: tests/util/field_statistics.hpp), not over its frame, and the field
+// is stationary: the 3 x 3 frame-sized windows around the exemplar hold about as much
+// stroke length each (no frame-sized copies with gaps between them).
 TEST(VectorTextureSynthesis, DensityPerAreaMatchesTheExemplar) {
   for (auto& c : cases()) {
     const auto r = run(c.ex);
-    const double ex_density = double(c.ex.strokes.size());  // unit frame
-    // The central region (the exemplar frame) and the 8 frame-sized windows around it.
-    const double central = count_in(r.strokes, {0, 0}, {1, 1});
-    EXPECT_LT(std::abs(central - ex_density) / ex_density, kDensityRel) << c.name << " central";
-    double sum = 0;
+    std::vector<::bs::test::Polyline> lines, field;
+    for (auto& s : c.ex.strokes) lines.push_back(s.points);
+    for (auto& s : r.strokes) field.push_back(s.points);
+    const auto extent = ::bs::test::exemplar_extent(lines, c.ex.frame_min, c.ex.frame_max);
+    const double ratio = (count_in(r.strokes, {-1, -1}, {2, 2}) / 9.0) / (double(c.ex.strokes.size()) / extent.area);
+    EXPECT_GT(ratio, kDensityMin) << c.name;
+    EXPECT_LT(ratio, kDensityMax) << c.name;
+    // Per window: stroke length in exemplar strokes' worth (dots: their count).
+    double ex_length = 0;
+    for (auto& l : lines) ex_length += ::bs::test::polyline_length(l);
+    const double stroke_length = ex_length / double(lines.size());
+    std::vector<double> windows;
+    double mean = 0;
     for (int j = -1; j <= 1; ++j)
       for (int i = -1; i <= 1; ++i) {
-        if (i == 0 && j == 0) continue;
-        sum += count_in(r.strokes, {float(i), float(j)}, {float(i) + 1, float(j) + 1});
+        const glm::vec2 lo{float(i), float(j)}, hi = lo + 1.0f;
+        windows.push_back(c.oriented ? ::bs::test::length_in_box(field, lo, hi) / stroke_length : count_in(r.strokes, lo, hi));
+        mean += windows.back() / 9.0;
       }
-    const double around = sum / 8.0;
-    EXPECT_LT(std::abs(around - ex_density) / ex_density, kDensityRel) << c.name << " around " << around;
+    if (mean < 8.0) continue;  // a few strokes per window: nothing to compare
+    for (std::size_t w = 0; w < windows.size(); ++w)
+      EXPECT_LT(std::abs(windows[w] - mean) / mean, kDensityRel) << c.name << " window " << w << ": " << windows[w];
   }
 }
 
