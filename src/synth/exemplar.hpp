@@ -23,8 +23,10 @@ struct ExemplarStroke {
 
 struct Exemplar {
   std::vector<ExemplarStroke> strokes;
-  // The sketched sample region. Density statistics are per unit area of this frame, and
-  // synthesis keeps it in place at the centre of the output domain.
+  // The region the person sketched in, at the centre of the output domain (k frames on a
+  // side). It is not the texture's tile: densities are per unit area of what the strokes
+  // cover (exemplar_extent.hpp); the frame only sizes the domain and stands in for the
+  // extent of a single dot.
   glm::vec2 frame_min{0.0f}, frame_max{1.0f};
 };
 

@@ -64,9 +64,10 @@
 
 namespace bs::synth {
 
-// Dots per r^2 of a near-maximal Poisson-disk sampling of radius r (Bridson's algorithm
-// with 30 tries per active point; random sequential packing saturates at about 0.70).
-inline constexpr float kPoissonPacking = 0.66f;
+// Samples per r^2 of a near-maximal Poisson-disk sampling of radius r: Bridson's algorithm
+// with 30 tries per active point, as vector_texture_synthesis.cpp runs it, measured at
+// 0.61 on the synth tests' dot exemplars (random sequential packing saturates at 0.70).
+inline constexpr float kPoissonPacking = 0.61f;
 
 struct StrokeElement {
   int stroke = -1;            // index into Exemplar::strokes

@@ -54,9 +54,8 @@ struct Track {
   std::vector<int> elements;   // exemplar elements in along order
   std::vector<glm::vec2> ab;   // their centres
   std::vector<float> rel;      // their orientation relative to the track's tangent
-  float a_mean = 0.0f, b_mean = 0.0f;
+  float b_mean = 0.0f;         // lateral place in the family
   float period = 1.0f, period_std = 0.0f;  // along, centre to centre
-  float offset_std = 0.0f;     // along scatter of the chain in its band
   float lat_sigma = 0.0f, ang_sigma = 0.0f, len_rel = 0.0f;
   float lg = 1.0f;             // mean element length
   // A chain alone at the top follows its own fitted curve (extended by its end tangents);
@@ -81,7 +80,6 @@ struct Track {
 // A top-level support (band or lone chain) as the synthesis repeats it: its tracks in
 // lateral order and the period of its copies across the domain.
 struct Family {
-  int top = -1;
   glm::vec2 origin{0.0f};
   float angle = 0.0f;
   glm::vec2 u{1.0f, 0.0f}, n{0.0f, 1.0f};
@@ -195,7 +193,6 @@ private:
     const Support& T = m_tree.supports[std::size_t(top)];
     const ExemplarExtent& ext = m_tree.extent;
     Family f;
-    f.top = top;
     f.origin = T.origin;
     f.angle = T.angle;
     f.u = T.direction;
@@ -221,12 +218,10 @@ private:
         t.elements.push_back(cs.children[k]);
         t.ab.push_back(ab[k]);
         t.rel.push_back(lone ? cs.child_angles[k] : axial_difference(e.angle, T.angle));
-        t.a_mean += ab[k].x;
         t.b_mean += ab[k].y;
         lg += e.length;
       }
       const float n = float(std::max<std::size_t>(t.elements.size(), 1));
-      t.a_mean /= n;
       t.b_mean /= n;
       t.lg = std::max(lg / n, 1e-6f);
       if (lone) t.fitted = &cs;
@@ -243,7 +238,6 @@ private:
         t.period_std = kGapStepStd * g;
       }
       t.period = std::max({t.period, 0.05f * t.lg, 1e-4f * diag()});
-      t.offset_std = band ? band->ribbon.offset_std : 0.0f;
       t.lat_sigma = jit() * std::max(cs.ribbon.offset_std, kMinLateralRel * t.lg);
       t.ang_sigma = jit() * std::max(cs.ribbon.angle_std, kMinAngleStd);
       t.len_rel = jit() * std::max(cs.ribbon.length_std / t.lg, kMinLengthRelStd);
@@ -252,8 +246,7 @@ private:
     std::sort(f.tracks.begin(), f.tracks.end(), [](const Track& x, const Track& y) { return x.b_mean < y.b_mean; });
     float top_gaps = 0.0f, all_gaps = 0.0f;
     int top_count = 0;
-    for (std::size_t k = 0; k < f.tracks.size(); ++k) {
-      if (k == 0) continue;
+    for (std::size_t k = 1; k < f.tracks.size(); ++k) {
       const float g = f.tracks[k].b_mean - f.tracks[k - 1].b_mean;
       const int band = common_band(f.tracks[k - 1].chain, f.tracks[k].chain);
       f.gap.push_back(g);
@@ -462,7 +455,7 @@ private:
   }
 
   // Bridson's Poisson-disk sampling of radius r grown from the given exemplar elements
-  // (placed as drawn), each new sample a clone of one of them picked at random. At the
+  // (placed as drawn), each new sample a clone of one of them. At the
   // radius sqrt(kPoissonPacking / density) the near-maximal sampling has the exemplar's
   // density over its own extent, and no hole in it is much wider than r. Dots get any
   // rotation (they are isotropic); fibres keep their template's orientation, jittered.
@@ -472,7 +465,7 @@ private:
     const glm::vec2 size = hi - lo;
     const float r = std::max(std::isfinite(radius) ? radius : 0.0f, 1e-5f * glm::length(size));
     const float cell = r / std::sqrt(2.0f);
-    const int gx = std::clamp(int(std::ceil(size.x / cell)), 1, 4096), gy = std::clamp(int(std::ceil(size.y / cell)), 1, 4096);
+    const int gx = std::clamp(int(std::ceil(size.x / cell)), 1, 1024), gy = std::clamp(int(std::ceil(size.y / cell)), 1, 1024);
     const float cx = size.x / float(gx), cy = size.y / float(gy);
     std::vector<std::vector<glm::vec2>> grid(std::size_t(gx) * std::size_t(gy));
     auto cell_of = [&](glm::vec2 p, int& i, int& j) {
@@ -501,6 +494,7 @@ private:
     const float len_rel =
         jit() * std::max(std::sqrt(length_var / float(elements.size())) / std::max(length_mean, 1e-6f), kMinLengthRelStd);
     std::vector<glm::vec2> active;
+    std::vector<int> deck;
     for (int c : elements) {
       const StrokeElement& e = m_tree.elements[std::size_t(c)];
       if (full()) return;
@@ -521,7 +515,14 @@ private:
         insert(q);
         active.push_back(q);
         found = true;
-        const int c = elements[rng.below(std::uint32_t(elements.size()))];
+        // Templates are dealt from a shuffled deck of all of them, so each is cloned as often
+        // as the others (the exemplar's proportions, hence its orientation histogram).
+        if (deck.empty()) {
+          deck = elements;
+          for (std::size_t k = deck.size(); k > 1; --k) std::swap(deck[k - 1], deck[rng.below(std::uint32_t(k))]);
+        }
+        const int c = deck.back();
+        deck.pop_back();
         const StrokeElement& e = m_tree.elements[std::size_t(c)];
         const float ang = isotropic ? e.angle + float(rng.uniform(-kPi, kPi)) * std::min(jit(), 1.0f)
                                     : e.angle + float(rng.normal(0.0, jit() * kMinAngleStd));

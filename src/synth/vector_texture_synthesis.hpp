@@ -3,48 +3,72 @@
 // over the support hierarchy of support_analysis.hpp.
 //
 // Domain: the exemplar frame scaled by k about its centre, so the output is k times the
-// frame in EACH direction (k^2 its area) and the exemplar frame is the central 1/k of it:
-// the exemplar is reproduced in place (its strokes are kept exactly there).
+// frame in EACH direction (k^2 its area) and the exemplar frame is the central 1/k of it.
+// The frame is only where the person sketched, not the texture's tile: the domain is one
+// continuous field continuing the exemplar's supports, and every density is the
+// exemplar's over its own extent (exemplar_extent.hpp: the hull of its strokes padded by
+// half their spacing), so empty margins of the frame are not part of the texture and an
+// exemplar drawn sparse over the whole frame stays sparse. The exemplar's strokes are
+// kept exactly in place, and nothing synthesized is added inside its hull (a quarter
+// spacing in from the hull's edge): what was drawn there is the texture as drawn.
 //
-// Top level. Each child T of the root (chain, band) is duplicated across its direction:
-// copies at lateral offsets j*P (+ jitter for j != 0), j covering the domain. P is the
-// larger of the band's own repeat (lateral width + mean child spacing) and the frame's
-// chord across T through T's centre (chords along and across scaled so that their
-// product is the frame area): a band drawn with empty space around it repeats with that
-// space, and the count per frame area is kept. A chain alone repeats with the chord.
-// Copies j != 0 also get a random along phase (uniform over the chains' along period) so
-// they do not line up into a lattice. Copy j = 0 is the ORIGINAL: it keeps the exemplar
-// children exactly and only extends them.
+// Families. Each child T of the root that is a band, or a chain that is not one of
+// several unaligned fibres (below), is a family: its chains (lowest supports) as tracks
+// in T's frame (a along T's direction u, b across it), in lateral order. A chain in a
+// band runs through its elements' centres and, outside them, parallel to the band, so
+// the band's fibres keep their spacing across the whole domain; a chain alone follows
+// its fitted curve q(p), extended by its end tangents.
 //
-// Bands, recursively. An original band recurses into its children at their exemplar
-// places. A duplicated band regenerates its children: the same count, lateral positions
-// from the band's first exemplar offset (+ jitter) stepping by N(spacing_mean,
-// spacing_std) (at least 0.3 * mean), along offset from the fitted q(p) + N(0, offset_std),
-// orientation = the template child's relative orientation + N(0, angle_std / 2); templates
-// are the exemplar children in their lateral order, so mixed bands keep their sequence.
+// Across: copies of T at lateral period P, outward from the exemplar's own (copy 0).
+// A band repeats at its own spacing: P = (its tracks' lateral range) + (the mean gap
+// between T's own children), so a parallel family continues as a family at the
+// exemplar's spacing and a band of bands keeps its coarse gap. A copy's tracks are
+// regenerated from the exemplar's consecutive lateral gaps, each gap + N(0, the spacing
+// std of the lowest band joining the two neighbours) (at least 0.3 x the gap): fine gaps
+// stay fine, coarse ones coarse; the copy's lateral place gets N(0, copy_sigma). A chain
+// alone has no lateral neighbour to measure: P = (extent area) / (its element count x
+// its along period), so its fibre length per area is the exemplar's over its extent.
 //
-// Chains (lowest supports) are EXTENDED along their (extrapolated) fitted curve to span
-// the domain: element positions step by spacing_mean + a deviation of std spacing_std
-// from the exemplar ones (original) or from the copy's phase + N(0, spacing_std / 2)
-// (duplicates); the deviation sequence is shared by all chains of one top-level copy
-// (plus a tenth of it per chain), so the fibres of a band advance together and the band
-// stays a band; a chain of one element steps by max(1.05 lg, scaled frame chord along
-// it) (density per frame area kept). Each slot places a clone of the exemplar element
-// cycling through the chain's sequence, with lateral residual N(0, offset_std),
-// orientation = tangent + template's relative angle + N(0, angle_std), uniform scale
-// N(1, length_std / length_mean) clamped to [0.75, 1.25];
-// floors on those deviations (2 degrees, 5 % length, 2 % lg lateral) keep one drawn
-// fibre from turning into a field of perfect copies. Every chain instance gets its own
-// cluster id. A stroke is emitted when its support centre lies in the domain.
+// Along: a track's slots step by its along period N(mu, sigma) (at least 0.3 mu): a
+// chain of several elements by its own spacing (mean, std); a fibre alone on its line by
+// lg + g with g one spacing (the band's lateral spacing, or the extent's), std 0.3 g.
+// Copy 0 keeps the exemplar's elements and extends each chain from its first and last
+// element outward; in copy j != 0 each track's along phase is free (uniform over its
+// period). Neighbourhood-aware placement between copies: each track of each copy (the
+// extension of copy 0 included) is planned kPhaseCandidates = 6 times with its own
+// draws, and the plan kept is the one whose gaps are best closed by what is already
+// placed (the smallest largest distance from the middle of a gap between two consecutive
+// slots to the support segments placed so far, synth/segment_grid.hpp): a line's gaps
+// face its neighbours' fibres, not their gaps, so gaps do not line up into empty lanes
+// or a visible lattice. Each slot places a clone of the exemplar element cycling through
+// the chain's sequence (backwards in reverse), with lateral residual N(0, offset_std),
+// orientation = T's direction + the track's slope + the template's relative angle +
+// N(0, angle_std), uniform scale N(1, length_std / length_mean) clamped to [0.75, 1.25];
+// floors on those deviations (2 degrees, 5 % length, 2 % lg lateral) keep one drawn fibre
+// from turning into a field of perfect copies. Every track instance gets its own cluster
+// id. A stroke is emitted when its support centre lies in the domain.
 //
-// Points: Poisson-disk dart throwing over the domain outside the exemplar frame (which
-// keeps exactly the drawn dots) with the support's radius, up to its density x that
-// area; every dot is its own cluster.
+// Unaligned fibres (two or more chains of one element at the root, aligned with nothing)
+// and dots (the points support) are point processes: Bridson's Poisson-disk sampling
+// grown from the exemplar's own elements, of radius sqrt(kPoissonPacking / density) with
+// density = their count / extent area, so the near-maximal sampling has the exemplar's
+// density and spacing; each sample clones one of them at random (dots at any rotation,
+// fibres at their template's orientation + N(0, 2 degrees)); each its own cluster. A
+// single fibre alone is a family (a support extended along its line and duplicated).
+//
+// Deterministic: all draws come from Rng(seed) forked per top-level support, per copy,
+// per track and per candidate; single-threaded.
 //
 // SIMPLIFICATIONS vs OMC22: curved supports are quadratics q(p), extrapolated along
-// their end tangents outside the exemplar (no arc continuation, so a circle is not closed);
-// randomisation is per copy and per slot (no explicit neighbourhood matching between
-// copies); the domain is a rectangle (no clipping mask).
+// their end tangents outside the exemplar (no arc continuation, so a circle is not
+// closed); inside a band, chains continue straight, parallel to the band, beyond their
+// exemplar elements (a fan of fibres becomes parallel outside the exemplar); the
+// neighbourhood a copy is matched against is the distance from its gaps to the placed
+// fibres, not a full comparison of neighbourhoods with the exemplar's; two families
+// drawn in different parts of the exemplar each continue over the whole domain (they
+// cross everywhere outside the exemplar's hull); dots are not chained into dotted lines
+// (a grid of dots continues as blue noise at its spacing); the domain is a rectangle
+// (no clipping mask).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -60,7 +84,7 @@ namespace bs::synth {
 struct VectorTextureSettings {
   float k = 4.0f;                // output domain = k x the frame in each direction; clamped to [1, 64]
   std::uint64_t seed = 1;
-  float jitter = 1.0f;           // scales every random deviation; 0 = a regular tiling
+  float jitter = 1.0f;           // scales every random deviation; 0 = a regular repeat of the supports
   std::size_t max_strokes = 200000;  // guard against degenerate spacings
   SupportAnalysisSettings analysis;
   JobControl job;

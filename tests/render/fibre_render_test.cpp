@@ -24,6 +24,8 @@
 #include "render_fixture.hpp"
 #include "model/camera.hpp"
 #include "synth/depth_lift.hpp"
+#include "synth/synth_fixtures.hpp"
+#include "synth/vector_texture_synthesis.hpp"
 
 namespace bs {
 namespace {
@@ -585,6 +587,95 @@ TEST_F(FibreRenderTest, FibresInFrontOfAMembraneAreDrawnOverIt) {
       EXPECT_LT(difference(still, fibre_only, centre, 0), 0.05f);
     }
   }
+}
+
+// The README's picture of synthesized fields (synth/vector_texture_synthesis.hpp): six
+// exemplars that leave most of their frame empty, each grown over its k = 4 domain and
+// drawn flat from the front by the fibre pass: the fibres in ink, the exemplar's own
+// strokes over them in red, its frame outlined in blue. What must show: one continuous
+// field per exemplar at the exemplar's own spacing, no frame-sized clumps or gaps. Also
+// checked on the pixels: every cell of a 6 x 6 grid over each panel's domain is inked.
+TEST_F(FibreRenderTest, GoldenSynthesizedFields) {
+  const std::vector<std::pair<const char*, synth::Exemplar>> exemplars = {
+      {"parallel off-centre", synth::test::parallel_off_centre()}, {"crossing patch", synth::test::crossing_small()},
+      {"curved bundle", synth::test::curved_small()},             {"dot grid", synth::test::dot_grid()},
+      {"sparse fibres", synth::test::sparse_spread()},            {"single stroke", synth::test::single_stroke()}};
+  const glm::ivec2 size{1200, 800};
+  constexpr float kPanel = 4.4f;  // world units per panel: the domain (4 frames) and a margin
+  std::vector<std::vector<synth::Stroke3D>> fields(exemplars.size());
+  std::vector<FibreDraw> draws;
+  std::vector<glm::vec2> panel_centre;
+  const glm::vec4 ink{0.09f, 0.08f, 0.07f, 1.0f}, red{0.75f, 0.12f, 0.10f, 1.0f}, blue{0.25f, 0.35f, 0.8f, 1.0f};
+  for (std::size_t i = 0; i < exemplars.size(); ++i) {
+    synth::VectorTextureSettings st;
+    st.seed = 3;
+    const auto r = synth::synthesize_vector_texture(exemplars[i].second, st);
+    ASSERT_TRUE(r.has_value());
+    auto& out = fields[i];
+    for (const auto& s : r->strokes) {
+      synth::Stroke3D t;
+      for (const glm::vec2 p : s.points) t.points.push_back({p, 0.0f});
+      t.color = ink;
+      t.width = 0.014f;
+      out.push_back(std::move(t));
+    }
+    for (const auto& s : exemplars[i].second.strokes) {
+      synth::Stroke3D t;
+      for (const glm::vec2 p : s.points) t.points.push_back({p, 0.0f});
+      t.color = red;
+      t.width = 0.02f;
+      out.push_back(std::move(t));
+    }
+    const glm::vec2 lo = exemplars[i].second.frame_min, hi = exemplars[i].second.frame_max;
+    synth::Stroke3D frame;
+    for (const glm::vec2 c : {lo, glm::vec2(hi.x, lo.y), hi, glm::vec2(lo.x, hi.y), lo}) frame.points.push_back({c, 0.0f});
+    frame.color = blue;
+    frame.width = 0.012f;
+    out.push_back(frame);
+    // Panels in 3 columns and 2 rows, world y up (the fixtures' y); the field's z = 0 in
+    // the plane z = 0, facing the camera.
+    const glm::vec2 centre{(float(i % 3) - 1.0f) * kPanel, (0.5f - float(i / 3)) * kPanel};
+    const glm::vec2 domain_centre = 0.5f * (r->domain_min + r->domain_max);
+    glm::mat4 m(1.0f);
+    m[3] = glm::vec4(centre - domain_centre, 0.0f, 1.0f);
+    draws.push_back(FibreDraw{std::uint32_t(i + 1), 1, &out, m, 1.0f, 1, false});
+    panel_centre.push_back(centre);
+  }
+  Camera cam;
+  cam.aspect = float(size.x) / float(size.y);
+  cam.distance = 2.0f * kPanel / (2.0f * std::tan(0.5f * cam.fov_y));
+  // The fibre pass alone on white (the app's fibre look without the paper, which would
+  // make the picture a noisy, large file).
+  FibrePass pass;
+  ASSERT_TRUE(pass.init().has_value());
+  OffscreenTarget target;
+  ASSERT_TRUE(target.create(size.x, size.y).has_value());
+  target.bind();
+  glClearColor(1, 1, 1, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  pass.reset_frame_stats();
+  pass.sync(draws);
+  pass.draw(draws, cam, size);
+  ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(pass.stats().fields_drawn, exemplars.size());
+  const RgbaImage img{size.x, size.y, target.read_rgba()};
+  for (std::size_t i = 0; i < exemplars.size(); ++i) {
+    int empty = 0;
+    for (int cj = 0; cj < 6; ++cj)
+      for (int ci = 0; ci < 6; ++ci) {
+        // The cell's pixel box, from the projection of its world corners.
+        const glm::vec2 a = panel_centre[i] + glm::vec2(-2.0f + 4.0f * float(ci) / 6.0f, -2.0f + 4.0f * float(cj) / 6.0f);
+        const glm::vec3 pa = cam.project({a, 0.0f}), pb = cam.project({a + glm::vec2(4.0f / 6.0f), 0.0f});
+        const glm::ivec2 p0 = glm::ivec2(glm::min(glm::vec2(pa), glm::vec2(pb)) * glm::vec2(size));
+        const glm::ivec2 p1 = glm::ivec2(glm::max(glm::vec2(pa), glm::vec2(pb)) * glm::vec2(size));
+        float darkest = 1.0f;
+        for (int y = p0.y + 1; y < p1.y - 1; ++y)
+          for (int x = p0.x + 1; x < p1.x - 1; ++x) darkest = std::min(darkest, lum(rgb(img, glm::vec2(x, y))));
+        empty += darkest > 0.45f;
+      }
+    EXPECT_EQ(empty, 0) << exemplars[i].first << ": cells without a fibre";
+  }
+  check_golden("fibre_synthesis", img);
 }
 
 }  // namespace

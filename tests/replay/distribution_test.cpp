@@ -19,6 +19,7 @@
 #include "edit/editor.hpp"
 #include "io/gltf_import.hpp"
 #include "replay_util.hpp"
+#include "util/field_statistics.hpp"
 
 namespace bs {
 namespace {
@@ -115,7 +116,8 @@ double histogram_distance(const std::array<double, 12>& a, const std::array<doub
 }
 
 struct Exemplar2D {
-  std::vector<Segment> segments;  // world XY at z = 0
+  std::vector<Segment> segments;        // world XY at z = 0
+  std::vector<test::Polyline> strokes;  // the same, stroke by stroke
   double length = 0;
 };
 
@@ -127,6 +129,8 @@ Exemplar2D sketch_and_synthesize(TraceWriter& w, const std::vector<std::vector<g
   w.action("texture.color", "collagen");
   for (const auto& s : strokes) {
     w.stroke(s, 0.6f);
+    ex.strokes.emplace_back();
+    for (const glm::vec2 v : s) ex.strokes.back().push_back(view.to_world(v));
     for (std::size_t i = 0; i + 1 < s.size(); ++i) {
       const glm::vec2 a = view.to_world(s[i]), b = view.to_world(s[i + 1]);
       ex.segments.push_back({{a, 0.0f}, {b, 0.0f}});
@@ -141,10 +145,14 @@ Exemplar2D sketch_and_synthesize(TraceWriter& w, const std::vector<std::vector<g
 // The texture frame in view coordinates: x in [0.5 - 0.25 / 1.6, 0.5 + 0.25 / 1.6], y in [0.25, 0.75].
 constexpr float kFrameX0 = 0.5f - 0.25f / 1.6f, kFrameX1 = 0.5f + 0.25f / 1.6f;
 
-std::vector<std::vector<glm::vec2>> parallel(float angle, int n, float wave, float y_from = 0.3f, float y_to = 0.7f) {
-  // n fibres across the frame at `angle` (radians, in the view: x right, y down).
+// A point of the frame in view coordinates from frame coordinates (0..1 each, y down).
+glm::vec2 in_frame(glm::vec2 f) { return {kFrameX0 + (kFrameX1 - kFrameX0) * f.x, 0.25f + 0.5f * f.y}; }
+
+// n fibres at `angle` (radians, in the view: x right, y down), 0.36 view heights long
+// (times `length`), side by side from y_from to y_to (view heights) about `centre`.
+std::vector<std::vector<glm::vec2>> parallel(float angle, int n, float wave, float y_from = 0.3f, float y_to = 0.7f,
+                                             glm::vec2 centre = {0.5f, 0.5f}, float length = 1.0f) {
   std::vector<std::vector<glm::vec2>> out;
-  const glm::vec2 c{0.5f, 0.5f};
   const glm::vec2 u{std::cos(angle) / 1.6f, std::sin(angle)};  // view units: x is 1.6 x shorter
   const glm::vec2 nrm{-std::sin(angle) / 1.6f, std::cos(angle)};
   for (int i = 0; i < n; ++i) {
@@ -152,11 +160,61 @@ std::vector<std::vector<glm::vec2>> parallel(float angle, int n, float wave, flo
     std::vector<glm::vec2> s;
     for (int k = 0; k < 20; ++k) {
       const float t = float(k) / 19.0f - 0.5f;
-      s.push_back(c + off * nrm + t * 0.36f * u + wave * std::sin(6.0f * t + float(i)) * nrm);
+      s.push_back(centre + off * nrm + t * 0.36f * length * u + wave * std::sin(6.0f * t + float(i)) * nrm);
     }
     out.push_back(s);
   }
   return out;
+}
+
+// The acceptance statistics of a field against its exemplar (tests/util/field_statistics.hpp),
+// in world XY: the domain is k = 4 frames on a side, centred on the frame.
+struct FieldStats {
+  float disc_field = 0, disc_exemplar = 0;
+  glm::vec2 disc_at{0.0f};
+  double density_ratio = 0;   // per area of the field / the exemplar's over its extent
+  std::vector<int> empty;     // cells of a 6 x 6 grid over the domain with no stroke
+};
+
+FieldStats field_stats(const std::vector<test::Polyline>& field, const std::vector<test::Polyline>& exemplar,
+                       bool dots) {
+  FrontView view;
+  const float side = 0.5f * view.height, half_domain = 2.0f * side;
+  FieldStats st;
+  const auto extent = test::exemplar_extent(exemplar, glm::vec2(-0.5f * side), glm::vec2(0.5f * side));
+  st.disc_exemplar = test::largest_empty_disc_in_extent(exemplar, extent, side / 500.0f).radius;
+  // Away from the border: half a grid cell, or half the longest exemplar stroke (strokes
+  // are kept whole when their centre is in the domain).
+  float longest = 0;
+  for (const auto& s : exemplar) longest = std::max(longest, test::polyline_length(s));
+  const float margin = std::max(2.0f * half_domain / 12.0f, 0.5f * longest);
+  const glm::vec2 lo(-half_domain + margin), hi(half_domain - margin);
+  const auto disc = test::largest_empty_disc(field, lo, hi, side / 250.0f, [](glm::vec2) { return true; }, margin);
+  st.disc_field = disc.radius;
+  st.disc_at = disc.centre;
+  const double area = double(hi.x - lo.x) * double(hi.y - lo.y);
+  if (dots) {
+    std::size_t n = 0;
+    for (const auto& d : field) n += d[0].x >= lo.x && d[0].x < hi.x && d[0].y >= lo.y && d[0].y < hi.y;
+    st.density_ratio = (double(n) / area) / (double(exemplar.size()) / extent.area);
+  } else {
+    double ex_length = 0;
+    for (const auto& s : exemplar) ex_length += test::polyline_length(s);
+    st.density_ratio = (test::length_in_box(field, lo, hi) / area) / (ex_length / extent.area);
+  }
+  st.empty = test::empty_cells(field, glm::vec2(-half_domain), glm::vec2(half_domain), 6);
+  return st;
+}
+
+void expect_field_like_exemplar(const std::string& name, const FieldStats& st) {
+  std::printf("%s: largest empty disc %.1f (exemplar %.1f: x%.2f at %.0f,%.0f), density x%.2f of the exemplar's over its "
+              "extent, %zu empty cells\n",
+              name.c_str(), st.disc_field, st.disc_exemplar, st.disc_field / st.disc_exemplar, st.disc_at.x, st.disc_at.y,
+              st.density_ratio, st.empty.size());
+  EXPECT_LE(st.disc_field, 2.0f * st.disc_exemplar) << name << ": a hole at " << st.disc_at.x << "," << st.disc_at.y;
+  EXPECT_GE(st.density_ratio, 0.7) << name;
+  EXPECT_LE(st.density_ratio, 1.4) << name;
+  for (int c : st.empty) ADD_FAILURE() << name << ": empty cell " << c % 6 << "," << c / 6;
 }
 
 void check_field_against_exemplar(const std::string& name, const std::vector<std::vector<glm::vec2>>& strokes,
@@ -167,40 +225,22 @@ void check_field_against_exemplar(const std::string& name, const std::vector<std
   ASSERT_GT(fibres.size(), ex.segments.size() * 4) << "the field is larger than its exemplar";
   FrontView view;
   const float side = 0.5f * view.height;  // the exemplar frame
-  const float half_domain = 2.0f * side;   // k = 4 frames across, centred on the frame
 
   // Orientation: the field looks like its exemplar.
   const double hd = histogram_distance(orientation_histogram(fibres), orientation_histogram(ex.segments));
   EXPECT_LT(hd, max_histogram_distance) << name << ": orientation histogram distance";
+  std::printf("%s: %zu segments, orientation histogram distance %.3f\n", name.c_str(), fibres.size(), hd);
 
-  // Density: fibre length per unit area of the domain, against the exemplar's per frame area.
-  double length = 0;
-  for (const auto& s : fibres) length += glm::length(glm::vec2(s.b) - glm::vec2(s.a));
-  const double density = length / double(4 * half_domain * half_domain);
-  const double ex_density = ex.length / double(side * side);
-  std::printf("%s: %zu segments, orientation histogram distance %.3f, density %.2f x the exemplar's\n", name.c_str(),
-              fibres.size(), hd, density / ex_density);
-  EXPECT_GT(density, 0.75 * ex_density) << name;
-  EXPECT_LT(density, 1.33 * ex_density) << name;
-
-  // Coverage: no empty band; every cell of a 6 x 6 grid over the inner domain holds fibre.
-  std::array<int, 36> cells{};
-  for (const auto& s : fibres) {
-    const glm::vec2 m = 0.5f * (glm::vec2(s.a) + glm::vec2(s.b));
-    const int i = int(std::floor((m.x + half_domain) / (2 * half_domain) * 6));
-    const int j = int(std::floor((m.y + half_domain) / (2 * half_domain) * 6));
-    if (i >= 0 && i < 6 && j >= 0 && j < 6) ++cells[std::size_t(j * 6 + i)];
-  }
-  for (int c = 0; c < 36; ++c) EXPECT_GT(cells[std::size_t(c)], 0) << name << ": empty cell " << c % 6 << "," << c / 6;
+  // Structure: no hole wider than twice the exemplar's own, its density over its own
+  // extent (not over the frame), every cell of a 6 x 6 grid over the domain holds fibre.
+  std::vector<test::Polyline> field;
+  for (const auto& s : fibres) field.push_back({glm::vec2(s.a), glm::vec2(s.b)});
+  expect_field_like_exemplar(name, field_stats(field, ex.strokes, false));
 
   // Depth bounds: the volume [0, h) centred on the sketch plane (h = the frame side), with
   // the oblique billboards' ends at most lg/2 * tan(pi/4) beyond it.
   float longest = 0;
-  for (const auto& s : strokes) {
-    float l = 0;
-    for (std::size_t i = 0; i + 1 < s.size(); ++i) l += glm::length(view.to_world(s[i + 1]) - view.to_world(s[i]));
-    longest = std::max(longest, l);
-  }
+  for (const auto& s : ex.strokes) longest = std::max(longest, test::polyline_length(s));
   for (const auto& s : fibres)
     for (const glm::vec3 p : {s.a, s.b}) EXPECT_LE(std::abs(p.z), 0.5f * side + 0.5f * 1.3f * longest + 1e-3f);
 }
@@ -229,29 +269,77 @@ TEST(FibreField, CurvedBundle) {
   check_field_against_exemplar("curved", arcs, 0.12);
 }
 
-TEST(FibreField, SparseDotsKeepTheirDensityAndSpacing) {
-  // Twelve dots tapped into the frame (a jittered grid), no strokes.
-  TraceWriter w;
-  FrontView view;
-  w.action("tool.texture");
-  std::vector<glm::vec2> exemplar;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const glm::vec2 v{kFrameX0 + (kFrameX1 - kFrameX0) * (0.15f + 0.23f * float(i) + 0.03f * float(j % 2)),
-                        0.3f + 0.16f * float(j) + 0.02f * float(i % 2)};
-      w.stroke({v, v}, 0.6f);
-      exemplar.push_back(view.to_world(v));
+// Exemplars that leave most of their frame empty: the margins are not part of the
+// texture, so the field continues the fibres at their own spacing (issue 8).
+TEST(FibreField, ParallelFamilyOffCentreContinuesAtItsSpacing) {
+  check_field_against_exemplar("parallel_off_centre", parallel(0.25f, 5, 0.006f, 0.44f, 0.56f, in_frame({0.3f, 0.35f}), 0.45f),
+                               0.12);
+}
+
+TEST(FibreField, SmallCrossingPatchCrossesEverywhere) {
+  auto a = parallel(0.2f, 5, 0.005f, 0.43f, 0.57f, in_frame({0.6f, 0.6f}), 0.4f);
+  auto b = parallel(0.2f + 1.5f, 5, 0.005f, 0.43f, 0.57f, in_frame({0.6f, 0.6f}), 0.4f);
+  a.insert(a.end(), b.begin(), b.end());
+  check_field_against_exemplar("crossing_small", a, 0.12);
+}
+
+TEST(FibreField, SparseFibresOverTheFrameStaySparse) {
+  std::vector<std::vector<glm::vec2>> strokes;
+  const glm::vec2 at[5] = {{0.2f, 0.25f}, {0.75f, 0.2f}, {0.5f, 0.55f}, {0.2f, 0.8f}, {0.8f, 0.75f}};
+  const float angle[5] = {0.3f, 1.2f, 2.4f, 0.9f, 2.9f};
+  for (int i = 0; i < 5; ++i) {
+    std::vector<glm::vec2> s;
+    for (int k = 0; k < 12; ++k) {
+      const float t = float(k) / 11.0f - 0.5f;
+      s.push_back(in_frame(at[i] + 0.22f * t * glm::vec2(std::cos(angle[i]), std::sin(angle[i]))));
     }
+    strokes.push_back(s);
+  }
+  check_field_against_exemplar("sparse", strokes, 0.12);
+}
+
+TEST(FibreField, ASingleStrokeGrowsAField) {
+  std::vector<glm::vec2> one;
+  for (int k = 0; k < 16; ++k) one.push_back(in_frame({0.3f + 0.3f * float(k) / 15.0f, 0.6f - 0.2f * float(k) / 15.0f}));
+  check_field_against_exemplar("single", {one}, 0.12);
+}
+
+TEST(FibreField, FibresFromEdgeToEdgeOfTheFrame) {
+  std::vector<std::vector<glm::vec2>> strokes;
+  for (int i = 0; i < 5; ++i) {
+    std::vector<glm::vec2> s;
+    for (int k = 0; k < 20; ++k)
+      s.push_back(in_frame({0.01f + 0.98f * float(k) / 19.0f, 0.12f + 0.19f * float(i) + 0.01f * std::sin(float(k + i))}));
+    strokes.push_back(s);
+  }
+  check_field_against_exemplar("edge_to_edge", strokes, 0.12);
+}
+
+// Dots tapped into the frame (view coordinates), grown; the dots read back from the export.
+std::vector<glm::vec3> grow_dots(const std::string& name, const std::vector<glm::vec2>& taps) {
+  TraceWriter w;
+  w.action("tool.texture");
+  for (const glm::vec2 v : taps) w.stroke({v, v}, 0.6f);
   w.action("texture.synthesize");
   w.pause(1.5);
-  const fs::path glb = replay_to_glb("distribution", "dots", w);
-  const auto dots = read_primitives(glb, TINYGLTF_MODE_POINTS).positions;
-  const float side = 0.5f * view.height, half_domain = 2.0f * side;
-  const double density = double(dots.size()) / double(4 * half_domain * half_domain);
-  const double ex_density = double(exemplar.size()) / double(side * side);
-  std::printf("dots: %zu, density %.2f x the exemplar's\n", dots.size(), density / ex_density);
-  EXPECT_GT(density, 0.6 * ex_density);
-  EXPECT_LT(density, 1.4 * ex_density);
+  return read_primitives(replay_to_glb("distribution", name, w), TINYGLTF_MODE_POINTS).positions;
+}
+
+void check_dots(const std::string& name, const std::vector<glm::vec2>& taps) {
+  FrontView view;
+  const auto dots = grow_dots(name, taps);
+  std::vector<glm::vec2> exemplar;
+  std::vector<test::Polyline> ex_lines, field;
+  for (const glm::vec2 v : taps) {
+    exemplar.push_back(view.to_world(v));
+    ex_lines.push_back({view.to_world(v)});
+  }
+  std::vector<glm::vec2> xy;
+  for (const glm::vec3& d : dots) {
+    xy.push_back(glm::vec2(d));
+    field.push_back({glm::vec2(d)});
+  }
+  ASSERT_GT(xy.size(), 4 * exemplar.size());
   // Spacing: no two dots much closer than the exemplar's closest pair (Poisson-disk).
   auto closest = [](const std::vector<glm::vec2>& p) {
     float best = 1e30f;
@@ -259,17 +347,25 @@ TEST(FibreField, SparseDotsKeepTheirDensityAndSpacing) {
       for (std::size_t j = i + 1; j < p.size(); ++j) best = std::min(best, glm::length(p[i] - p[j]));
     return best;
   };
-  std::vector<glm::vec2> xy;
-  for (const glm::vec3& d : dots) xy.push_back(glm::vec2(d));
-  EXPECT_GT(closest(xy), 0.3f * closest(exemplar));
-  // Coverage: every cell of a 4 x 4 grid over the domain holds dots.
-  std::array<int, 16> cells{};
-  for (const glm::vec2 p : xy) {
-    const int i = int(std::floor((p.x + half_domain) / (2 * half_domain) * 4));
-    const int j = int(std::floor((p.y + half_domain) / (2 * half_domain) * 4));
-    if (i >= 0 && i < 4 && j >= 0 && j < 4) ++cells[std::size_t(j * 4 + i)];
-  }
-  for (int c = 0; c < 16; ++c) EXPECT_GT(cells[std::size_t(c)], 0) << "empty cell " << c % 4 << "," << c / 4;
+  EXPECT_GT(closest(xy), 0.3f * closest(exemplar)) << name;
+  expect_field_like_exemplar(name, field_stats(field, ex_lines, true));
+}
+
+TEST(FibreField, SparseDotsKeepTheirDensityAndSpacing) {
+  // Twelve dots tapped into the frame (a jittered grid), no strokes.
+  std::vector<glm::vec2> taps;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j)
+      taps.push_back(in_frame({0.15f + 0.23f * float(i) + 0.03f * float(j % 2), 0.1f + 0.32f * float(j) + 0.04f * float(i % 2)}));
+  check_dots("dots", taps);
+}
+
+TEST(FibreField, ASmallDotGridKeepsItsSpacing) {
+  // A 4 x 4 grid of dots in a corner of the frame.
+  std::vector<glm::vec2> taps;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) taps.push_back(in_frame({0.15f + 0.08f * float(i), 0.6f + 0.08f * float(j)}));
+  check_dots("dot_grid", taps);
 }
 
 // Generalised winding number of a closed mesh at p (1 inside, 0 outside).
