@@ -7,9 +7,9 @@
 //     its field_to_world centres that volume on the sketch plane (field z = h/2 there);
 //   - a field still being sketched: its exemplar strokes, flat at depth 0, drawn once.
 // Results are kept by (id, revision): an unchanged field costs a lookup. Synthesis
-// plus lift of a case-study exemplar takes well under a millisecond (the "3D field of
-// fibres" bench step), so it runs synchronously on the editor's step: the field appears
-// on the step it was asked for, on every run.
+// plus lift of a case-study exemplar takes under a millisecond (the "3D field of fibres"
+// bench step), so it runs synchronously on the editor's step: the field appears on the
+// step it was asked for, on every run.
 #include <cstdint>
 #include <map>
 #include <string>

@@ -304,11 +304,13 @@ private:
     std::vector<Slot> fwd, back;
     const float first = t.ab.front().x + alpha, last = original ? t.ab.back().x : first;
     if (!original) fwd.push_back(make(first, 0));
+    // No line plans more slots than the strokes still allowed (degenerate periods).
+    const std::size_t budget = m_st.max_strokes - std::min(m_st.max_strokes, m_out.strokes.size());
     std::size_t seq = original ? n : 1;
-    for (float a = last + step(); a <= amax && fwd.size() < m_st.max_strokes; a += step()) fwd.push_back(make(a, seq++));
+    for (float a = last + step(); a <= amax && fwd.size() < budget; a += step()) fwd.push_back(make(a, seq++));
     // Backwards the sequence runs in reverse, continuing from the first element.
     std::size_t k = 0;
-    for (float a = first - step(); a >= amin && back.size() < m_st.max_strokes; a -= step()) {
+    for (float a = first - step(); a >= amin && back.size() < budget; a -= step()) {
       ++k;
       back.push_back(make(a, (n - (k % n)) % n));
     }

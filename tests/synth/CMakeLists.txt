@@ -1,4 +1,5 @@
 add_executable(test_synth
+  exemplar_extent_test.cpp
   support_analysis_test.cpp
   vector_texture_synthesis_test.cpp
   depth_lift_test.cpp

@@ -24,18 +24,24 @@ struct Case {
   const char* name;
   Exemplar ex;
   bool oriented;
+  bool aligned;  // its fibres form chains and bands (not a few unaligned fibres or dots)
 };
 
 std::vector<Case> cases() {
-  return {{"parallel", parallel_fibres(), true},
-          {"crossing", crossing_families(), true},
-          {"curved", curved_bundle(), true},
-          {"dots", sparse_dots(), false},
+  return {{"parallel", parallel_fibres(), true, true},
+          {"crossing", crossing_families(), true, true},
+          {"curved", curved_bundle(), true, true},
+          {"dots", sparse_dots(), false, false},
           {"single_fibre", [] {
              Exemplar e;
              e.strokes.push_back(line_stroke({0.5f, 0.5f}, 0.8f, 0.6f, 0.02f));
              return e;
-           }(), true}};
+           }(), true, true},
+          // Exemplars that leave most of their frame empty.
+          {"parallel_off_centre", parallel_off_centre(), true, true},
+          {"crossing_small", crossing_small(), true, true},
+          {"sparse_spread", sparse_spread(), true, false},
+          {"dot_grid", dot_grid(), false, false}};
 }
 
 VectorTextureResult run(const Exemplar& ex, std::uint64_t seed = 3, float k = 4.0f) {
@@ -147,7 +153,7 @@ TEST(VectorTextureSynthesis, DensityPerAreaMatchesTheExemplar) {
 
 TEST(VectorTextureSynthesis, LowestSupportsStayNearCollinear) {
   for (auto& c : cases()) {
-    if (!c.oriented) continue;
+    if (!c.aligned) continue;
     const auto r = run(c.ex);
     std::map<int, std::vector<const SynthStroke*>> by;
     for (auto& s : r.strokes) by[s.cluster].push_back(&s);
@@ -299,6 +305,100 @@ TEST(VectorTextureSynthesis, BadInputDoesNotCrash) {
   auto rd = synthesize_vector_texture(d, VectorTextureSettings{});
   ASSERT_TRUE(rd.has_value());
   EXPECT_GT(rd->strokes.size(), 1u);
+}
+
+// What the person drew is the texture as drawn: inside the exemplar's hull (a quarter
+// spacing in from its edge) the field holds exactly the exemplar's strokes.
+TEST(VectorTextureSynthesis, NothingIsAddedInsideTheExemplarsHull) {
+  for (auto& c : cases()) {
+    const auto r = run(c.ex);
+    const ExemplarExtent& e = r.tree.extent;
+    std::size_t inside = 0;
+    for (auto& s : r.strokes) {
+      if (!e.inside_hull(s.support_center, 0.5f * e.pad)) continue;
+      ++inside;
+      bool drawn = false;
+      for (auto& x : c.ex.strokes) drawn = drawn || x.points == s.points;
+      EXPECT_TRUE(drawn) << c.name << ": a synthesized stroke at " << s.support_center.x << "," << s.support_center.y;
+    }
+    EXPECT_LE(inside, c.ex.strokes.size()) << c.name;
+  }
+}
+
+// Fibres of one orientation family, and for each its nearest neighbour across it (among
+// fibres of the family whose extent along overlaps its own): the lateral gaps.
+std::vector<float> lateral_gaps(const std::vector<SynthStroke>& strokes, float angle) {
+  const glm::vec2 u{std::cos(angle), std::sin(angle)}, n{-u.y, u.x};
+  std::vector<const SynthStroke*> fam;
+  for (auto& s : strokes)
+    if (std::abs(glm::dot(s.direction, u)) > std::cos(0.3f)) fam.push_back(&s);
+  std::vector<float> gaps;
+  for (auto* a : fam) {
+    float best = 1e9f;
+    for (auto* b : fam) {
+      const glm::vec2 d = b->support_center - a->support_center;
+      const float across = glm::dot(d, n);
+      if (a == b || across <= 1e-6f || std::abs(glm::dot(d, u)) > 0.5f * (a->support_length + b->support_length)) continue;
+      best = std::min(best, across);
+    }
+    if (best < 1e8f) gaps.push_back(best);
+  }
+  std::sort(gaps.begin(), gaps.end());
+  return gaps;
+}
+
+// A family of parallel fibres drawn in a corner of the frame continues as a family at
+// the exemplar's spacing over the whole domain: the median lateral gap is the exemplar's
+// and nine in ten are below 1.5 times it (no frame-sized gaps between copies).
+TEST(VectorTextureSynthesis, ParallelFamilyContinuesAtItsSpacing) {
+  const Exemplar ex = parallel_off_centre();
+  const auto r = run(ex);
+  const Support& band = r.tree.supports[std::size_t(r.tree.supports[std::size_t(r.tree.root)].children[0])];
+  ASSERT_EQ(band.kind, SupportKind::band);
+  const float spacing = band.ribbon.spacing_mean;
+  const auto gaps = lateral_gaps(r.strokes, band.angle);
+  ASSERT_GT(gaps.size(), 200u);
+  const float median = gaps[gaps.size() / 2], p90 = gaps[gaps.size() * 9 / 10];
+  EXPECT_NEAR(median, spacing, 0.15f * spacing);
+  EXPECT_LT(p90, 1.5f * spacing);
+}
+
+// Two crossing families drawn over one small patch cross everywhere: each cell of a
+// 6 x 6 grid over the field holds fibre of both directions, each at a fibre length per
+// area within 0.6-1.6 x its mean over the field.
+TEST(VectorTextureSynthesis, CrossingFamiliesCrossEverywhere) {
+  const auto r = run(crossing_small());
+  const Support& root = r.tree.supports[std::size_t(r.tree.root)];
+  ASSERT_EQ(root.children.size(), 2u);
+  const glm::vec2 size = (r.domain_max - r.domain_min) / 6.0f;
+  for (int f = 0; f < 2; ++f) {
+    const glm::vec2 u = r.tree.supports[std::size_t(root.children[std::size_t(f)])].direction;
+    std::vector<::bs::test::Polyline> fam;
+    for (auto& s : r.strokes)
+      if (std::abs(glm::dot(s.direction, u)) > std::cos(0.3f)) fam.push_back(s.points);
+    const float mean = ::bs::test::length_in_box(fam, r.domain_min, r.domain_max) / 36.0f;
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i) {
+        const glm::vec2 lo = r.domain_min + size * glm::vec2(float(i), float(j));
+        const float l = ::bs::test::length_in_box(fam, lo, lo + size);
+        EXPECT_GT(l, 0.6f * mean) << "family " << f << " cell " << i << "," << j;
+        EXPECT_LT(l, 1.6f * mean) << "family " << f << " cell " << i << "," << j;
+      }
+  }
+}
+
+// Degenerate spacings (two dots almost on top of each other: a tiny extent, so a huge
+// density) stop at max_strokes with a note instead of running away.
+TEST(VectorTextureSynthesis, TinyExtentStopsAtMaxStrokes) {
+  Exemplar ex;
+  ex.strokes.push_back(dot_stroke({0.5f, 0.5f}, 1e-4f));
+  ex.strokes.push_back(dot_stroke({0.5f + 1e-3f, 0.5f}, 1e-4f));
+  VectorTextureSettings st;
+  st.max_strokes = 5000;
+  const auto r = synthesize_vector_texture(ex, st);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->strokes.size(), 5000u);
+  EXPECT_NE(r->note.find("max_strokes"), std::string::npos);
 }
 
 }  // namespace
