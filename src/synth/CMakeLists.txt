@@ -1,7 +1,6 @@
 add_library(bs_synth
   exemplar_extent.cpp
   support_analysis.cpp
-  segment_grid.cpp
   vector_texture_synthesis.cpp
   depth_lift.cpp
   container_distribution.cpp

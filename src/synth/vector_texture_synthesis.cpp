@@ -5,7 +5,6 @@
 #include <numbers>
 
 #include "core/rng.hpp"
-#include "synth/segment_grid.hpp"
 
 namespace bs::synth {
 namespace {
@@ -15,7 +14,6 @@ constexpr float kMinAngleStd = 0.035f;   // 2 degrees
 constexpr float kMinLengthRelStd = 0.05f;
 constexpr float kMinLateralRel = 0.02f;  // x lg
 constexpr float kGapStepStd = 0.3f;      // a fibre alone on its line: std of the gap to its next copy, x the gap
-constexpr int kPhaseCandidates = 6;      // along phases tried per copy
 constexpr int kPoissonTries = 30;        // Bridson's k
 
 glm::vec2 dir_of(float a) { return {std::cos(a), std::sin(a)}; }
@@ -100,8 +98,7 @@ struct Slot {
 class Synthesizer {
 public:
   Synthesizer(const Exemplar& ex, const VectorTextureSettings& st, VectorTextureResult& out)
-      : m_ex(ex), m_st(st), m_out(out), m_tree(out.tree), m_rng(st.seed),
-        m_placed(out.domain_min, out.domain_max, neighbourhood_cell(out)) {
+      : m_ex(ex), m_st(st), m_out(out), m_tree(out.tree), m_rng(st.seed) {
     m_parent.assign(m_tree.supports.size(), -1);
     for (std::size_t s = 0; s < m_tree.supports.size(); ++s) {
       const Support& sp = m_tree.supports[s];
@@ -147,14 +144,6 @@ public:
   bool hit_limit() const { return m_hit_limit; }
 
 private:
-  // The neighbourhood grid's cell: about twice the exemplar's spacing (the distances that
-  // matter between copies), at most 128 cells on the longer side.
-  static float neighbourhood_cell(const VectorTextureResult& out) {
-    const glm::vec2 size = out.domain_max - out.domain_min;
-    const float longer = std::max(size.x, size.y);
-    return std::max(2.0f * out.tree.extent.spacing, longer / 128.0f);
-  }
-
   float jit() const { return m_st.jitter; }
   float diag() const { return glm::length(m_out.domain_max - m_out.domain_min); }
   bool full() {
@@ -301,11 +290,11 @@ private:
       return s;
     };
     auto step = [&]() { return std::max(0.3f * t.period, t.period + jit() * t.period_std * float(rng.normal())); };
+    // No line plans more slots than the strokes still allowed (degenerate periods).
+    const std::size_t budget = m_st.max_strokes - std::min(m_st.max_strokes, m_out.strokes.size());
     std::vector<Slot> fwd, back;
     const float first = t.ab.front().x + alpha, last = original ? t.ab.back().x : first;
     if (!original) fwd.push_back(make(first, 0));
-    // No line plans more slots than the strokes still allowed (degenerate periods).
-    const std::size_t budget = m_st.max_strokes - std::min(m_st.max_strokes, m_out.strokes.size());
     std::size_t seq = original ? n : 1;
     for (float a = last + step(); a <= amax && fwd.size() < budget; a += step()) fwd.push_back(make(a, seq++));
     // Backwards the sequence runs in reverse, continuing from the first element.
@@ -315,50 +304,8 @@ private:
       back.push_back(make(a, (n - (k % n)) % n));
     }
     std::vector<Slot> out(back.rbegin(), back.rend());
-    if (original) {
-      // Keep the along order across the exemplar's own elements: an empty marker slot
-      // separates the two sides, so no gap is measured across the drawn chain.
-      out.push_back(Slot{});
-    }
     out.insert(out.end(), fwd.begin(), fwd.end());
     return out;
-  }
-
-  // How well a track's slots close the gaps of their neighbourhood: the largest distance
-  // from the middle of a gap between consecutive slots to the strokes already placed
-  // (smaller is better: a line's gaps face its neighbours' fibres, not their gaps, so gaps
-  // do not line up into empty lanes across lines and copies).
-  float open_gap(const std::vector<Slot>& slots, float cap) const {
-    float worst = 0.0f;
-    for (std::size_t k = 1; k < slots.size(); ++k) {
-      const Slot &s = slots[k - 1], &t = slots[k];
-      if (s.element < 0 || t.element < 0 || !in_domain(s.centre) || !in_domain(t.centre)) continue;
-      const StrokeElement &es = m_tree.elements[std::size_t(s.element)], &et = m_tree.elements[std::size_t(t.element)];
-      // The facing ends of the two support segments.
-      const glm::vec2 ds = dir_of(s.angle), dt = dir_of(t.angle), ax = t.centre - s.centre;
-      const glm::vec2 end_s = s.centre + (glm::dot(ds, ax) >= 0 ? 0.5f : -0.5f) * es.length * s.scale * ds;
-      const glm::vec2 end_t = t.centre - (glm::dot(dt, ax) >= 0 ? 0.5f : -0.5f) * et.length * t.scale * dt;
-      worst = std::max(worst, m_placed.clearance(0.5f * (end_s + end_t), cap));
-    }
-    return worst;
-  }
-
-  // Of kPhaseCandidates plans of one line (each from its own generator), the one with the
-  // lowest cost.
-  template <class Plan, class Cost>
-  std::vector<Slot> best_of(Rng& rng, Plan plan, Cost cost) const {
-    std::vector<Slot> best;
-    float best_cost = 0.0f;
-    for (int c = 0; c < kPhaseCandidates; ++c) {
-      Rng cand = rng.fork(std::uint64_t(c) + 1);
-      std::vector<Slot> slots = plan(cand);
-      const float x = cost(slots);
-      if (c == 0 || x < best_cost) {
-        best_cost = x;
-        best = std::move(slots);
-      }
-    }
-    return best;
   }
 
   void emit_family(const Family& f, Rng& rng) {
@@ -369,7 +316,6 @@ private:
     for (const Track& t : f.tracks) lg = std::max(lg, t.lg);
     const int j0 = int(std::floor((lmin - b1 - lg) / f.period)) - 1;
     const int j1 = int(std::ceil((lmax - b0 + lg) / f.period)) + 1;
-    const float cap = 2.0f * std::max(m_tree.extent.spacing, 1e-6f);
     // The exemplar's own copy (j = 0): its strokes as drawn, then each chain extended.
     std::vector<int> cluster(f.tracks.size());
     for (std::size_t k = 0; k < f.tracks.size() && !full(); ++k) {
@@ -383,10 +329,7 @@ private:
     for (std::size_t k = 0; k < f.tracks.size() && !full(); ++k) {
       const Track& t = f.tracks[k];
       Rng sub = own.fork(std::uint64_t(k) + 1);
-      emit_slots(best_of(
-                     sub, [&](Rng& r) { return plan_track(f, t, true, t.b_mean, 0.0f, r); },
-                     [&](const std::vector<Slot>& s) { return open_gap(s, cap); }),
-                 t.chain, cluster[k]);
+      emit_slots(plan_track(f, t, true, t.b_mean, 0.0f, sub), t.chain, cluster[k]);
     }
     // Copies outward from it, each line placed against what is already there.
     std::vector<int> order;
@@ -404,16 +347,10 @@ private:
           b += std::max(0.3f * f.gap[k - 1], f.gap[k - 1] + float(copy_rng.normal(0.0, jit() * f.gap_std[k - 1])));
         const Track& t = f.tracks[k];
         Rng sub = copy_rng.fork(std::uint64_t(k) + 5);
-        // Each line's along phase is free (uniform over its period), chosen against its
-        // neighbours so that its gaps face their fibres instead of their gaps.
-        emit_slots(best_of(
-                       sub,
-                       [&](Rng& r) {
-                         const float alpha = float(r.uniform(-0.5, 0.5)) * std::min(jit(), 1.0f) * t.period;
-                         return plan_track(f, t, false, b, alpha, r);
-                       },
-                       [&](const std::vector<Slot>& s) { return open_gap(s, cap); }),
-                   t.chain, -1);
+        // Each line's along phase is its own (uniform over its period), so the gaps of
+        // neighbouring lines do not line up into empty lanes across the band.
+        const float alpha = float(sub.uniform(-0.5, 0.5)) * std::min(jit(), 1.0f) * t.period;
+        emit_slots(plan_track(f, t, false, b, alpha, sub), t.chain, -1);
       }
     }
   }
@@ -451,8 +388,6 @@ private:
     out.support_length = e.length * slot.scale;
     out.support_center = slot.centre;
     out.direction = dir_of(slot.angle);
-    const glm::vec2 half = 0.5f * out.support_length * out.direction;
-    m_placed.add(slot.centre - half, slot.centre + half);
     m_out.strokes.push_back(std::move(out));
   }
 
@@ -543,7 +478,6 @@ private:
   VectorTextureResult& m_out;
   const SupportTree& m_tree;
   Rng m_rng;
-  SegmentGrid m_placed;          // support segments of every stroke placed so far
   std::vector<int> m_parent;     // per support: the band (or root) holding it
   int m_next_cluster = 0;
   bool m_hit_limit = false;

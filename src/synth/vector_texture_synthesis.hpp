@@ -33,38 +33,38 @@
 // chain of several elements by its own spacing (mean, std); a fibre alone on its line by
 // lg + g with g one spacing (the band's lateral spacing, or the extent's), std 0.3 g.
 // Copy 0 keeps the exemplar's elements and extends each chain from its first and last
-// element outward; in copy j != 0 each track's along phase is free (uniform over its
-// period). Neighbourhood-aware placement between copies: each track of each copy (the
-// extension of copy 0 included) is planned kPhaseCandidates = 6 times with its own
-// draws, and the plan kept is the one whose gaps are best closed by what is already
-// placed (the smallest largest distance from the middle of a gap between two consecutive
-// slots to the support segments placed so far, synth/segment_grid.hpp): a line's gaps
-// face its neighbours' fibres, not their gaps, so gaps do not line up into empty lanes
-// or a visible lattice. Each slot places a clone of the exemplar element cycling through
-// the chain's sequence (backwards in reverse), with lateral residual N(0, offset_std),
-// orientation = T's direction + the track's slope + the template's relative angle +
-// N(0, angle_std), uniform scale N(1, length_std / length_mean) clamped to [0.75, 1.25];
-// floors on those deviations (2 degrees, 5 % length, 2 % lg lateral) keep one drawn fibre
-// from turning into a field of perfect copies. Every track instance gets its own cluster
-// id. A stroke is emitted when its support centre lies in the domain.
+// element outward. Placement between copies follows the neighbours: a copy's first track
+// lies one exemplar gap beyond the last track of the copy next to it, each extension
+// starts one period after the fibre it continues, and in copy j != 0 each track's along
+// phase is its own (uniform over its period), so the gaps of neighbouring lines do not
+// line up into empty lanes or a lattice across the band. Each slot places a clone of the
+// exemplar element cycling through the chain's sequence (backwards in reverse), with
+// lateral residual N(0, offset_std), orientation = T's direction + the track's slope +
+// the template's relative angle + N(0, angle_std), uniform scale N(1, length_std /
+// length_mean) clamped to [0.75, 1.25]; floors on those deviations (2 degrees, 5 %
+// length, 2 % lg lateral) keep one drawn fibre from turning into a field of perfect
+// copies. Every track instance gets its own cluster id. A stroke is emitted when its
+// support centre lies in the domain.
 //
 // Unaligned fibres (two or more chains of one element at the root, aligned with nothing)
 // and dots (the points support) are point processes: Bridson's Poisson-disk sampling
 // grown from the exemplar's own elements, of radius sqrt(kPoissonPacking / density) with
 // density = their count / extent area, so the near-maximal sampling has the exemplar's
-// density and spacing; each sample clones one of them at random (dots at any rotation,
-// fibres at their template's orientation + N(0, 2 degrees)); each its own cluster. A
+// density and spacing; each sample clones one of them, dealt from a shuffled deck so
+// each is cloned as often as the others (dots at any rotation, fibres at their
+// template's orientation + N(0, 2 degrees)); each its own cluster. A
 // single fibre alone is a family (a support extended along its line and duplicated).
 //
-// Deterministic: all draws come from Rng(seed) forked per top-level support, per copy,
-// per track and per candidate; single-threaded.
+// Deterministic: all draws come from Rng(seed) forked per top-level support, per copy
+// and per track; single-threaded.
 //
 // SIMPLIFICATIONS vs OMC22: curved supports are quadratics q(p), extrapolated along
 // their end tangents outside the exemplar (no arc continuation, so a circle is not
 // closed); inside a band, chains continue straight, parallel to the band, beyond their
-// exemplar elements (a fan of fibres becomes parallel outside the exemplar); the
-// neighbourhood a copy is matched against is the distance from its gaps to the placed
-// fibres, not a full comparison of neighbourhoods with the exemplar's; two families
+// exemplar elements (a fan of fibres becomes parallel outside the exemplar); copies are
+// placed by the exemplar's spacings and random phases, not by matching their
+// neighbourhoods against the exemplar's (a scored placement of each line against the
+// fibres already placed was tried and measured no different); two families
 // drawn in different parts of the exemplar each continue over the whole domain (they
 // cross everywhere outside the exemplar's hull); dots are not chained into dotted lines
 // (a grid of dots continues as blue noise at its spacing); the domain is a rectangle

@@ -1,7 +1,8 @@
 // The fibre pass (render/fibre_pass.hpp, paper 6.2), through the Renderer and on its own,
 // under ES 3.0 on llvmpipe: the look (golden image), the fade with distance, the toroidal
 // layers (seamless repeat, strokes behind the camera moved to the back), the flat preview,
-// bad input, GPU resources and the sheet cache.
+// bad input, GPU resources and the sheet cache; and the README's picture of synthesized
+// fields (golden fibre_synthesis.png).
 //
 // The golden is regenerated with BIOSKETCH_UPDATE_GOLDEN=1 after an intended visual
 // change: look at it before committing it.
