@@ -1,4 +1,5 @@
 add_library(bs_synth
+  exemplar_extent.cpp
   support_analysis.cpp
   vector_texture_synthesis.cpp
   depth_lift.cpp
