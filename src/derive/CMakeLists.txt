@@ -4,6 +4,7 @@ add_library(bs_derive
   shape_geometry.cpp
   geometry_service.cpp
   fibre_service.cpp
+  container_cross_section.cpp
   fill_service.cpp
 )
 target_link_libraries(bs_derive PUBLIC bs_model bs_implicit bs_mesh bs_synth bs_sketch bs_core)

@@ -20,6 +20,7 @@
 #include "mesh/tri_mesh.hpp"
 #include "derive/geometry_service.hpp"
 #include "derive/shape_geometry.hpp"
+#include "derive/container_cross_section.hpp"
 #include "synth/container_distribution.hpp"
 
 namespace bs {
@@ -199,27 +200,6 @@ synth::FieldView make_view(const Field& field, const Frame& frame) {
   return v;
 }
 
-// 26 directions (cube corners, edge midpoints, faces), unit length.
-std::vector<glm::vec3> sphere_directions() {
-  std::vector<glm::vec3> d;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      for (int k = -1; k <= 1; ++k)
-        if (i || j || k) d.push_back(glm::normalize(glm::vec3(float(i), float(j), float(k))));
-  return d;
-}
-
-bool sphere_inside(const synth::FieldView& v, glm::vec3 c, float r, const std::vector<glm::vec3>& dirs) {
-  auto in = [&](glm::vec3 p) {
-    const float x = v.value(p);
-    return std::isfinite(x) && x > v.iso;
-  };
-  if (!in(c)) return false;
-  for (const glm::vec3& d : dirs)
-    if (!in(c + r * d)) return false;
-  return true;
-}
-
 // In-plane rotation by `angle` in the frame, as a world rotation (the frame may be
 // left-handed, so build it as M Rz M^T rather than from an axis and a sign).
 glm::mat4 frame_rotation(const Frame& f, float angle) {
@@ -233,14 +213,13 @@ glm::mat4 frame_rotation(const Frame& f, float angle) {
   return glm::mat4(m);
 }
 
-// The synthesis' seed grid has grid_resolution cells on the longer side of the bounds, and
-// its walks stop on cells another walk marked: with a cell much larger than the elements,
-// the walks of neighbouring iso-lines (rows a cell diameter apart) stop each other and a
-// long vessel fills at half density (measured: 1.5 instead of 3 cells per unit length on a
-// vessel 3x longer than the case study's, 2.1 with this rule). So the cell follows the
-// elements' size: kGridCellPerRadius x their mean radius, within [96, kMaxGridResolution]
-// cells (the cap bounds the grid's field evaluations, ~nx * ny; the case study's fill
-// takes ~9 ms either way).
+// The synthesis' mark grid has grid_resolution cells on the longer side of the bounds, and
+// its walks stop on cells another walk marked (one cell around each walk): with a cell
+// much larger than the elements, the walks of neighbouring rows, or of a row's two sides
+// (at least two element radii apart), stop each other and a branch fills at half density.
+// So the cell follows the elements' size: kGridCellPerRadius x their mean radius, within
+// [96, kMaxGridResolution] cells (the cap bounds the grid's memory, one int per node and
+// row).
 constexpr float kGridCellPerRadius = 0.5f;
 constexpr int kMaxGridResolution = 384;
 
@@ -288,6 +267,51 @@ struct PlaneRun {
   std::uint64_t seed = 1;
 };
 
+// The container's painted skeletons, world space, each segment with the run of its part's
+// plane (see the header, "Several planes"): a point belongs to the run of the segment
+// nearest to it relative to its radius.
+class PaintedBranches {
+public:
+  void add(const PartGeometry& part, int run) {
+    const Skeleton2D& sk = part.skeleton;
+    if (part.points.size() != sk.points.size() || sk.radii.size() != sk.points.size()) return;
+    std::vector<char> used(sk.points.size(), 0);
+    for (const auto& [a, b] : sk.segments) {
+      if (a >= sk.points.size() || b >= sk.points.size()) continue;
+      used[a] = used[b] = 1;
+      m_segments.push_back({part.points[a], part.points[b], sk.radii[a], sk.radii[b], run});
+    }
+    for (std::size_t i = 0; i < sk.points.size(); ++i)
+      if (!used[i]) m_segments.push_back({part.points[i], part.points[i], sk.radii[i], sk.radii[i], run});
+  }
+  bool empty() const { return m_segments.empty(); }
+  // The run of the segment nearest to world point p relative to its radius (-1: none).
+  int run_at(glm::vec3 p) const {
+    float best = std::numeric_limits<float>::infinity();
+    int run = -1;
+    for (const Segment& s : m_segments) {
+      const glm::vec3 d = s.b - s.a;
+      const float len2 = glm::dot(d, d);
+      const float t = len2 > 0.0f ? std::clamp(glm::dot(p - s.a, d) / len2, 0.0f, 1.0f) : 0.0f;
+      const float r = s.ra + t * (s.rb - s.ra);
+      const float rel = glm::length(p - (s.a + t * d)) / r;
+      if (r > 0.0f && rel < best) {
+        best = rel;
+        run = s.run;
+      }
+    }
+    return run;
+  }
+
+private:
+  struct Segment {
+    glm::vec3 a, b;
+    float ra, rb;
+    int run;
+  };
+  std::vector<Segment> m_segments;
+};
+
 struct JobInput {
   Field field;
   Frame frame;
@@ -296,7 +320,46 @@ struct JobInput {
   std::vector<ElementInfo> info;
   std::uint64_t seed = 1;
   std::vector<PlaneRun> later;  // further skeleton planes, in part order
+  PaintedBranches painted;      // with several runs: which run fills a point
 };
+
+// Every run's cross-section skeleton as synth::SkeletonSegment list in `frame`, each
+// with its run. Vertex ids: the point index, offset by the points of the runs before; a
+// point used by no segment (a round blob) is a segment of length 0.
+std::vector<synth::SkeletonSegment> skeleton_in(const std::vector<Skeleton2D>& skeletons,
+                                                const std::vector<Frame>& frames, const Frame& frame) {
+  std::vector<synth::SkeletonSegment> out;
+  int base = 0;
+  for (std::size_t r = 0; r < skeletons.size(); ++r) {
+    const Skeleton2D& sk = skeletons[r];
+    const Frame& f = frames[r];
+    const glm::vec3 n = frame.dir_to_local(f.n);
+    std::vector<char> used(sk.points.size(), 0);
+    auto add = [&](std::uint32_t a, std::uint32_t b) {
+      synth::SkeletonSegment s;
+      s.a = frame.to_local(f.to_world({sk.points[a].x, sk.points[a].y, 0.0f}));
+      s.b = frame.to_local(f.to_world({sk.points[b].x, sk.points[b].y, 0.0f}));
+      s.ra = sk.radii[a];
+      s.rb = sk.radii[b];
+      s.normal = n;
+      s.va = base + int(a);
+      s.vb = base + int(b);
+      s.run = int(r);
+      out.push_back(s);
+    };
+    if (sk.radii.size() == sk.points.size()) {
+      for (const auto& [a, b] : sk.segments) {
+        if (a >= sk.points.size() || b >= sk.points.size()) continue;
+        used[a] = used[b] = 1;
+        add(a, b);
+      }
+      for (std::uint32_t i = 0; i < sk.points.size(); ++i)
+        if (!used[i]) add(i, i);
+    }
+    base += int(sk.points.size());
+  }
+  return out;
+}
 
 // The FieldView of a later plane: the container's field in the run's frame, bounds
 // restricted to the part.
@@ -466,7 +529,8 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       continue;
     }
 
-    // Further skeleton planes (see the header, "Several planes").
+    // Further skeleton planes (see the header, "Several planes"), and which run each
+    // part's painted branches belong to.
     const Shape& cshape = *cit->second;
     if (cshape.parts.size() > 1) {
       const ShapeField* sf = geometry.shape_field(fill.container);
@@ -477,17 +541,23 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         for (const auto& el : input->elements) rmean += el.radius;
         rmean /= float(input->elements.size());
         std::vector<Frame> filled{*frame};
-        for (std::size_t k = 1; k < cshape.parts.size(); ++k) {
+        for (std::size_t k = 0; k < cshape.parts.size(); ++k) {
           const PartGeometry& pg = sf->parts[k];
           if (pg.primitive_count == 0 || pg.bounds.empty()) continue;
+          if (k == 0) {
+            input->painted.add(pg, 0);
+            continue;
+          }
           const std::optional<Frame> fk = make_frame(cshape.parts[k].frame);
           if (!fk) {
             g.note += "part " + std::to_string(k) + " of the container has a degenerate plane: not filled. ";
             continue;
           }
-          if (std::any_of(filled.begin(), filled.end(), [&](const Frame& f) { return same_plane(f, *fk, rmean); }))
+          auto same = std::find_if(filled.begin(), filled.end(), [&](const Frame& f) { return same_plane(f, *fk, rmean); });
+          if (same != filled.end()) {
+            input->painted.add(pg, int(same - filled.begin()));
             continue;
-          filled.push_back(*fk);
+          }
           PlaneRun run;
           run.part = k;
           run.frame = *fk;
@@ -502,6 +572,8 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
           }
           if (!finite3(run.lo) || !finite3(run.hi)) continue;
           run.seed = fill.seed + 0x9E3779B97F4A7C15ull * std::uint64_t(k);
+          input->painted.add(pg, int(filled.size()));  // filled[i] is run i's plane
+          filled.push_back(*fk);
           input->later.push_back(run);
         }
       }
@@ -529,9 +601,36 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       std::lock_guard run(slot->run);
       if (token.cancelled()) return;
       counter->started.fetch_add(1);
-      const synth::FieldView view = make_view(input->field, input->frame);
-      const std::vector<glm::vec3> dirs = sphere_directions();
-      std::size_t poked_out = 0, overlapping = 0;
+      synth::FieldView view = make_view(input->field, input->frame);
+      // The container's cross-section skeleton in every run's plane, each raster at the
+      // run's mark-grid cell (see the header, "Skeleton").
+      std::vector<Frame> frames{input->frame};
+      std::vector<synth::FieldView> views{view};
+      for (const PlaneRun& run : input->later) {
+        frames.push_back(run.frame);
+        views.push_back(make_later_view(input->field, run));
+      }
+      std::vector<Skeleton2D> skeletons;
+      for (std::size_t r = 0; r < frames.size(); ++r) {
+        const synth::FieldView& v = views[r];
+        const float side = std::max(v.bounds_max.x - v.bounds_min.x, v.bounds_max.y - v.bounds_min.y);
+        const CrossSectionFrame plane{frames[r].origin, frames[r].x, frames[r].y};
+        auto sk = cross_section_skeleton(input->field, plane, v.bounds_min, v.bounds_max,
+                                         side / float(grid_resolution_for(v, input->elements)), token);
+        if (!sk) {
+          slot->progress.store(1.0f);
+          return;  // cancelled
+        }
+        skeletons.push_back(std::move(*sk));
+      }
+      view.skeleton = skeleton_in(skeletons, frames, input->frame);
+      view.run = 0;
+      auto run_at = [input](const Frame& frame) -> std::function<int(glm::vec3)> {
+        if (input->later.empty() || input->painted.empty()) return {};
+        return [input, frame](glm::vec3 p) { return input->painted.run_at(frame.to_world(p)); };
+      };
+      view.run_at = run_at(input->frame);
+      std::size_t overlapping = 0;
       const float runs = float(1 + input->later.size());
       // World spheres placed so far, for the later planes' runs (only kept when there are).
       const bool several = !input->later.empty();
@@ -549,10 +648,6 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       st.on_clone = [&](const synth::ContainerClone& c) {
         if (c.from_exemplar) return;  // the person's own sub-shape, drawn as itself
         if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
-        if (!sphere_inside(view, c.position, c.radius, dirs)) {
-          ++poked_out;
-          return;
-        }
         const ElementInfo& el = input->info[std::size_t(c.shape_id)];
         CloneInstance ci;
         ci.source = input->element_ids[std::size_t(c.shape_id)];
@@ -573,7 +668,10 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       // Further skeleton planes, in part order (see the header, "Several planes").
       for (std::size_t r = 0; r < input->later.size(); ++r) {
         const PlaneRun& run = input->later[r];
-        const synth::FieldView lview = make_later_view(input->field, run);
+        synth::FieldView lview = views[r + 1];
+        lview.skeleton = skeleton_in(skeletons, frames, run.frame);
+        lview.run = int(r) + 1;
+        lview.run_at = run_at(run.frame);
         std::size_t placed_here = 0;
         synth::ContainerSettings ls;
         ls.seed = run.seed;
@@ -588,10 +686,6 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
         ls.on_clone = [&](const synth::ContainerClone& c) {
           if (c.from_exemplar) return;
           if (c.shape_id < 0 || std::size_t(c.shape_id) >= input->info.size()) return;
-          if (!sphere_inside(lview, c.position, c.radius, dirs)) {
-            ++poked_out;
-            return;
-          }
           const glm::vec3 w = run.frame.to_world(c.position);
           if (placed.overlaps(w, c.radius, ls.overlap_tolerance)) {
             ++overlapping;
@@ -622,8 +716,6 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       if (slot->generation != gen) return;
       slot->finished = true;
       slot->note = note;
-      if (poked_out)
-        slot->note += std::to_string(poked_out) + " clone(s) whose sphere left the container at a diagonal dropped. ";
       if (overlapping)
         slot->note += std::to_string(overlapping) + " clone(s) of a later plane overlapping one already placed dropped. ";
     };

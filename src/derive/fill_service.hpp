@@ -15,39 +15,43 @@
 // scalis::kIso. The job works on its own copy of the Field (a few hundred primitives, a
 // copy costs microseconds), so GeometryService may rebuild or drop it meanwhile.
 //
+// Skeleton. Every painted part's flat skeleton graph (ShapeField::parts[k]: its points in
+// world space, radii, segments; a point used by no segment is a segment of length 0) goes
+// to each run as synth::SkeletonSegment list in that run's frame, with the part's plane
+// normal and vertex ids (point index + the points of the parts before); the segments of
+// the parts of that run's plane are `own` (walked there), the others only tell which run
+// a clone belongs to (synth/container_distribution.hpp: a run places clones only where an
+// own segment is their home). The synthesis' rows follow the relative depth below the
+// painted wall that this skeleton gives (synth/container_skeleton.hpp), not the summed
+// field's value. A part without primitives (erased, degenerate) or with a degenerate
+// plane is left out.
+//
 // Several planes (paper 4.2: the container is an iso-surface of a field made by one or
-// several flat skeleton graphs, each analysed in its own plane). After the first plane's
-// run (above, unchanged: a single-plane container gives the same clones bit for bit),
-// each further part, in part order, whose plane differs from every plane already filled
-// (normals more than 10 degrees apart either sign, or origin off the plane by more than
-// 0.25 x the elements' mean radius) and that has primitives gets its own run in the same
-// job: FieldView in that part's frame, bounds = that part's primitive support boxes
-// (ShapeField::parts[k].bounds, 8 corners into its frame), so the seed grid - which is
-// what seeds the walks there - covers that branch only, not the whole container again.
-// The exemplar is the SAME elements with the first plane's analysis, given to the run as
-// it is (synth::ContainerSettings::analysis): each iso-line cluster keeps the values,
-// spacing, tangent angles and depths (about its own plane) it had in the first run, and
-// the synthesis walks the branch plane's iso-lines of the same field; the elements serve
-// as templates only (not placed again, not walk seeds). Why not analyse the elements at
-// their own 3D positions in the branch frame: their depth would be their distance to the
-// branch plane (far along the band, many radii) and their in-plane positions the
-// projection onto it (pairs one behind the other collapse, values fall outside the tube),
-// which at 75-90 degrees gives meaningless clusters. Seed of run k: fill.seed +
-// 0x9E3779B97F4A7C15 * k. A clone of a later run is dropped when its sphere is not inside
-// (26 directions, as below) or penetrates a sphere already placed - the exemplar elements
-// and every accepted clone of earlier runs, world space - by more than
-// overlap_tolerance x the smaller radius (within a run, the synthesis checks its own). Its
-// model maps the element's first-frame axes onto the branch frame's, then turns it in
-// that plane (frames_rotation). The note says how many clones each later plane placed and
-// how many overlapping ones were dropped. Progress: the runs share [0, 1] equally.
+// several flat skeleton graphs). Parts are grouped, in part order, by plane: a part joins
+// the first group whose plane is the same (normals within 10 degrees either sign and
+// origin within 0.25 x the elements' mean radius of it), else it starts one. Group 0 is
+// the first part's: the run above. Each further group gets its own run in the same job:
+// FieldView in the frame of its first part, bounds = that part's primitive support boxes
+// (ShapeField::parts[k].bounds, 8 corners into its frame). A branch painted over the
+// vessel lies in a plane at the depth of the surface under the pen (edit/shape_placement
+// .hpp), so one painted in a later pass from the same view is a group of its own too.
+// The exemplar is the SAME elements with the first run's analysis, given as it is
+// (synth::ContainerSettings::analysis): it is made in 3D, each element against its own
+// branch's segment (relative depth, spacing, angle to the skeleton, depth about its
+// branch's plane), so it holds in any plane; the elements serve as templates only there
+// (not placed again, not walk seeds). Seed of the run of group k (first part p):
+// fill.seed + 0x9E3779B97F4A7C15 * p. A clone of a later run is dropped when its sphere
+// penetrates a sphere already placed - the exemplar elements and every accepted clone of
+// earlier runs, world space - by more than overlap_tolerance x the smaller radius (within
+// a run, the synthesis checks its own). Its model maps the element's first-frame axes
+// onto the branch frame's, then turns it in that plane (frames_rotation). The note says
+// how many clones each later plane placed and how many overlapping ones were dropped.
+// Progress: the runs share [0, 1] equally.
 //
 // Still simplified: one flat skeleton per PART (a part is one plane; the paper's graphs
-// are the same thing); the exemplar is analysed in the first part's plane only (cells
-// painted next to a later branch are measured against the first plane's field); a later
-// run's bounds are the part's support boxes, so near a junction they overlap the earlier
-// planes' region and fill only the gaps the overlap test leaves; parts whose skeleton lies
-// in the same plane as an earlier one are not run again (the first plane's bounds already
-// cover them); iso-line cluster ids (CloneInstance::cluster) are per run.
+// are the same thing); where two runs' branches meet, each fills up to where its own
+// segments stop being the nearest (relative to their radius), and the overlap test
+// settles the seam; iso-line cluster ids (CloneInstance::cluster) are per run.
 //
 // Elements (the exemplar). Each listed element shape that exists, is not the container,
 // has painted parts and a non-empty field becomes a ContainerElement, taken from its
@@ -69,14 +73,13 @@
 // not inside the container (value <= iso) is skipped with a note.
 //
 // Synthesis settings: the defaults, but seed = fill.seed and grid_resolution such that a
-// seed-grid cell is ~0.5 x the elements' mean radius (in [96, 384]): at the default 96
-// cells over the container's bounds, a long vessel's rows of cells stopped each other's
-// walks and filled at half density (see grid_resolution_for).
+// cell of the walks' mark grid is ~0.5 x the elements' mean radius (in [96, 384]): the
+// two sides of a row, and neighbouring rows, must be cells apart or their walks stop each
+// other (see grid_resolution_for).
 //
 // Clones. settings.seed = fill.seed. Clones with from_exemplar are the person's own
-// sub-shapes and are not repeated. Each other accepted clone whose bounding sphere is
-// inside the container at 26 sample points (the synthesis checks its 6 axis points only;
-// a cell against a wall at 45 degrees in the frame could poke out by ~0.3 r) becomes a
+// sub-shapes and are not repeated. Each other accepted clone (the synthesis checked its
+// bounding sphere at the centre and 26 points) becomes a
 // CloneInstance: model = world translation to the clone's position * rotation about the
 // plane normal by (clone.orientation - element.orientation) * translation taking the
 // element's centre to the origin. So the element's own mesh (world coordinates) drawn with

@@ -2,6 +2,7 @@ add_library(bs_synth
   support_analysis.cpp
   vector_texture_synthesis.cpp
   depth_lift.cpp
+  container_skeleton.cpp
   container_distribution.cpp
 )
 target_link_libraries(bs_synth PUBLIC bs_core)

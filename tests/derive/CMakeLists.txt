@@ -8,6 +8,6 @@ target_link_libraries(test_shapes PRIVATE bs_derive bs_edit bs_test_util GTest::
 gtest_discover_tests(test_shapes DISCOVERY_TIMEOUT 60)
 
 # Container fillings: a painted vessel filled with clones of painted cells.
-add_executable(test_fill fill_service_test.cpp)
+add_executable(test_fill fill_service_test.cpp fill_branches_test.cpp)
 target_link_libraries(test_fill PRIVATE bs_derive bs_edit bs_test_util GTest::gtest_main)
 gtest_discover_tests(test_fill DISCOVERY_TIMEOUT 60)

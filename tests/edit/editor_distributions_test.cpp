@@ -205,7 +205,13 @@ TEST(FillTool, TapPicksTheContainerAndFillRunClonesTheCellsInside) {
 
   ASSERT_EQ(ed.fill_geometry().size(), 1u);
   const auto& clones = ed.fill_geometry()[0].clones;
-  EXPECT_GE(clones.size(), 3u) << "the vessel is longer than the exemplar: it gets more cells";
+  // The vessel is longer than the exemplar: it gets more cells, at the exemplar's density
+  // along it (three cells 0.15 view widths apart: one per 0.15; the vessel is painted over
+  // 0.7 of the view's width, its caps included).
+  EXPECT_GE(clones.size(), 1u) << "the vessel is longer than the exemplar: it gets more cells";
+  const double along = double(clones.size() + 3) / (0.7 / 0.15);
+  EXPECT_GT(along, 0.7) << clones.size() << " clones";
+  EXPECT_LT(along, 1.4) << clones.size() << " clones";
   const Field* field = ed.geometry().field(vessel);
   ASSERT_NE(field, nullptr);
   for (const CloneInstance& c : clones) {

@@ -1,7 +1,8 @@
 #pragma once
 // An analytic container for the tests: a metaball-like sum of capsule kernels
-// f(p) = sum_i (1 - (d_i / R)^2)^3 for d_i < R, d_i the distance to segment i. With R = 2
-// and iso = (1 - 1/4)^3 a lone capsule's surface is at distance 1 from its axis.
+// f(p) = sum_i (1 - (d_i / R_i)^2)^3 for d_i < R_i, d_i the distance to segment i and
+// R_i = 2 x its radius. With iso = (1 - 1/4)^3 a lone capsule's surface is at its radius
+// from its axis (1 unless given).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -15,16 +16,17 @@ namespace bs::synth::test {
 
 struct Capsule {
   glm::vec3 a, b;
+  float radius = 1.0f;
 };
 
 class CapsuleField {
 public:
-  explicit CapsuleField(std::vector<Capsule> caps, float R = 2.0f) : m_caps(std::move(caps)), m_R(R) {}
+  explicit CapsuleField(std::vector<Capsule> caps) : m_caps(std::move(caps)) {}
 
   float value(glm::vec3 p) const {
     float f = 0;
     for (auto& c : m_caps) {
-      const float x = dist(c, p) / m_R;
+      const float x = dist(c, p) / (2.0f * c.radius);
       if (x < 1) f += (1 - x * x) * (1 - x * x) * (1 - x * x);
     }
     return f;
@@ -34,9 +36,10 @@ public:
     for (auto& c : m_caps) {
       const glm::vec3 q = closest(c, p);
       const float d = glm::length(p - q);
-      const float x = d / m_R;
+      const float R = 2.0f * c.radius;
+      const float x = d / R;
       if (x >= 1 || d <= 1e-9f) continue;
-      const float dfdd = 3 * (1 - x * x) * (1 - x * x) * (-2 * x / m_R);
+      const float dfdd = 3 * (1 - x * x) * (1 - x * x) * (-2 * x / R);
       g += dfdd * (p - q) / d;
     }
     return g;
@@ -48,7 +51,30 @@ public:
     v.iso = 0.421875f;  // (1 - 0.25)^3
     v.bounds_min = lo;
     v.bounds_max = hi;
+    v.skeleton = skeleton();
     return v;
+  }
+  // The capsules' axes as the container's skeleton (with their radii: where the surface
+  // is), ends at the same point sharing a vertex.
+  std::vector<SkeletonSegment> skeleton() const {
+    std::vector<glm::vec3> vertices;
+    auto vertex = [&](glm::vec3 p) {
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        if (vertices[i] == p) return int(i);
+      vertices.push_back(p);
+      return int(vertices.size() - 1);
+    };
+    std::vector<SkeletonSegment> out;
+    for (const Capsule& c : m_caps) {
+      SkeletonSegment s;
+      s.a = c.a;
+      s.b = c.b;
+      s.ra = s.rb = c.radius;
+      s.va = vertex(c.a);
+      s.vb = vertex(c.b);
+      out.push_back(s);
+    }
+    return out;
   }
   // Distance from p to the nearest axis segment, and that segment's index.
   int nearest(glm::vec3 p, float* d_out = nullptr) const {
@@ -74,7 +100,6 @@ private:
   static float dist(const Capsule& c, glm::vec3 p) { return glm::length(p - closest(c, p)); }
 
   std::vector<Capsule> m_caps;
-  float m_R;
 };
 
 // A few rows of cells in a small part of a horizontal tube (axis y = 0, radius 1) around

@@ -1,5 +1,7 @@
 #include "synth/container_distribution.hpp"
 
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "capsule_field.hpp"
@@ -47,7 +49,7 @@ void expect_inside_and_apart(const FieldView& v, const ContainerResult& r) {
 TEST(ContainerDistribution, AnalysisClustersRowsByIsoValue) {
   const CapsuleField f = tube();
   ContainerSettings st;
-  st.extend_values = false;
+  st.extend_levels = false;
   const ContainerAnalysis a = analyse_container(tube_view(f), tube_exemplar(), st);
   // rows at |y| = 0.6, 0.3, 0: the two sides of the tube share an iso-value
   ASSERT_EQ(a.clusters.size(), 3u);
@@ -55,7 +57,7 @@ TEST(ContainerDistribution, AnalysisClustersRowsByIsoValue) {
   EXPECT_EQ(a.clusters[1].elements.size(), 8u);
   EXPECT_EQ(a.clusters[2].elements.size(), 4u);
   for (auto& c : a.clusters) EXPECT_NEAR(c.spacing_mean, 0.3f, 0.03f);
-  EXPECT_LT(a.clusters[0].value_mean, a.clusters[1].value_mean);
+  EXPECT_LT(a.clusters[0].level_mean, a.clusters[1].level_mean);
 }
 
 TEST(ContainerDistribution, TubeIsFilledInsideWithoutInterpenetration) {
@@ -136,6 +138,166 @@ TEST(ContainerDistribution, EveryBranchOfAYIsReached) {
     slice += (t > 1.8f && t < 3.0f && lat < 1.0f) ? 1 : 0;
   }
   EXPECT_LT(std::abs(double(slice) - 20.0) / 20.0, kDensityRel) << slice;
+}
+
+// Cells dabbed along the axis: their iso-line is the axis itself (the old summed-value
+// iso-line was a crest there and stopped at once, or existed in some branches only); the
+// row follows the skeleton into every branch, one clone per exemplar spacing.
+TEST(ContainerDistribution, ACentreRowFollowsEveryBranch) {
+  const CapsuleField f = y_shape();
+  const FieldView v = y_view(f);
+  std::vector<ContainerElement> ex;
+  for (int i = 0; i < 5; ++i) ex.push_back({{-3.0f + 0.35f * float(i), 0.0f, 0.0f}, 0.12f, 0.0f, 0});
+  const ContainerResult r = run(v, ex);
+  expect_inside_and_apart(v, r);
+  ASSERT_FALSE(r.analysis.clusters.empty());
+  EXPECT_TRUE(r.analysis.clusters.back().ridge);
+  EXPECT_NEAR(r.analysis.clusters.back().spacing_mean, 0.35f, 1e-3f);
+  // Per branch, away from the junction (1.2) and the tips (0.3 short of them): a row on the
+  // axis at one clone per 0.35.
+  const glm::vec3 tips[3] = {{-3.5f, 0, 0}, {2.6f, 2.2f, 0}, {2.6f, -2.2f, 0}};
+  for (int b = 0; b < 3; ++b) {
+    const glm::vec3 u = glm::normalize(tips[b]);
+    const float len = glm::length(tips[b]);
+    int n = 0, off_axis = 0;
+    for (const auto& c : r.clones) {
+      const float t = glm::dot(c.position, u);
+      const float lat = glm::length(glm::vec3(glm::vec2(c.position - t * u), 0.0f));
+      if (t < 1.2f || t > len - 0.3f || lat > 0.5f) continue;
+      ++n;
+      off_axis += lat > 0.05f ? 1 : 0;
+    }
+    const double rel = n * 0.35 / double(len - 1.5f);
+    EXPECT_GT(rel, 0.7) << "branch " << b << ": " << n;
+    EXPECT_LT(rel, 1.4) << "branch " << b << ": " << n;
+    EXPECT_EQ(off_axis, 0) << "branch " << b << ": the exemplar's row has no lateral spread";
+  }
+}
+
+// A Y whose arms are wider (1.4) and thinner (0.75) than the trunk (1): the exemplar's
+// three rows go across every branch at the same relative depths, and their spacing along
+// follows the width, so each branch keeps the exemplar's cells per unit area.
+TEST(ContainerDistribution, WiderAndThinnerBranchesKeepTheDensityPerArea) {
+  const CapsuleField f({{{-6.5f, 0, 0}, {0, 0, 0}, 1.0f}, {{0, 0, 0}, {6.0f, 5.0f, 0}, 1.4f},
+                        {{0, 0, 0}, {6.0f, -5.0f, 0}, 0.75f}});
+  const FieldView v = f.view({-8, -7, -2}, {8, 7, 2});
+  std::vector<ContainerElement> ex;
+  for (int i = 0; i < 4; ++i)
+    for (float y : {-0.5f, 0.0f, 0.5f}) ex.push_back({{-3.2f + 0.35f * float(i), y, 0.0f}, 0.1f, 0.0f, 0});
+  const ContainerResult r = run(v, ex);
+  expect_inside_and_apart(v, r);
+  const double exemplar = 3.0 / (0.35 * 2.0 * 1.0);  // three rows, 0.35 apart, across a width of 2
+  const glm::vec3 tips[3] = {{-6.5f, 0, 0}, {6.0f, 5.0f, 0}, {6.0f, -5.0f, 0}};
+  const float radius[3] = {1.0f, 1.4f, 0.75f};
+  for (int b = 0; b < 3; ++b) {
+    const glm::vec3 u = glm::normalize(tips[b]);
+    const float len = glm::length(tips[b]);
+    const float t0 = 2.0f * radius[b] + 0.5f, t1 = len - radius[b];
+    int n = 0;
+    for (const auto& c : r.clones) {
+      const float t = glm::dot(c.position, u);
+      const float lat = glm::length(glm::vec2(c.position - t * u));
+      n += (t > t0 && t < t1 && lat < radius[b]) ? 1 : 0;
+    }
+    ASSERT_GT(t1, t0 + 2.0f);
+    const double rel = n / (double(t1 - t0) * 2.0 * radius[b]) / exemplar;
+    EXPECT_GT(rel, 0.7) << "branch " << b << ": " << n;
+    EXPECT_LT(rel, 1.4) << "branch " << b << ": " << n;
+    std::printf("branch of radius %.2f: %d clones, density %.2f x the exemplar's\n", double(radius[b]), n, rel);
+  }
+}
+
+// A run fills only where FieldView::run_at gives it (the other planes' runs fill the rest).
+TEST(ContainerDistribution, ClonesStayWhereThePlaneIsTheirs) {
+  const CapsuleField f = y_shape();
+  FieldView v = y_view(f);
+  v.run_at = [](glm::vec3 p) { return p.y > -0.5f ? 0 : 1; };  // the lower arm is another run's
+  const ContainerResult r = run(v, tube_exemplar(-3.0f));
+  int upper = 0;
+  for (const auto& c : r.clones) {
+    if (c.from_exemplar) continue;
+    EXPECT_GT(c.position.y, -0.5f);
+    upper += (c.position.x > 1.0f && c.position.y > 1.0f) ? 1 : 0;
+  }
+  EXPECT_GT(upper, 20) << "the own arm is filled";
+}
+
+TEST(ContainerDistribution, NoOwnSkeletonSegmentFillsNothingButAnalyses) {
+  const CapsuleField f = tube();
+  FieldView v = tube_view(f);
+  v.skeleton[0].run = 1;
+  const auto r = distribute_in_container(v, tube_exemplar(), ContainerSettings{});
+  ASSERT_TRUE(r.has_value());
+  EXPECT_TRUE(r->clones.empty());
+  EXPECT_FALSE(r->note.empty());
+  EXPECT_FALSE(r->analysis.clusters.empty()) << "a later plane's run may still use it";
+}
+
+// The relative depth and the home of a point (synth/container_skeleton.hpp).
+TEST(ContainerSkeleton, LevelIsOneOnTheAxisAndZeroAtTheRadius) {
+  SkeletonSegment s;
+  s.a = {0, 0, 0};
+  s.b = {4, 0, 0};
+  s.ra = 1.0f;
+  s.rb = 2.0f;  // a cone
+  const ContainerSkeleton sk({s}, 0);
+  EXPECT_NEAR(sk.level({2, 0}), 1.0f, 1e-6f);
+  EXPECT_NEAR(sk.level({2, 1.5f}), 0.0f, 1e-5f);
+  EXPECT_NEAR(sk.level({0, 0.5f}), 0.5f, 1e-5f);
+  EXPECT_NEAR(sk.level({-1, 0}), 0.0f, 1e-5f) << "around the end: a cap of the end's radius";
+  EXPECT_LT(sk.level({2, 3}), 0.0f);
+  // The gradient is the level's (finite differences), on the side and in the cap.
+  for (glm::vec2 p : {glm::vec2(1.3f, 0.7f), glm::vec2(3.1f, -1.2f), glm::vec2(-0.4f, 0.3f)}) {
+    const auto f = sk.nearest(p);
+    ASSERT_TRUE(f.has_value());
+    const float e = 1e-3f;
+    const glm::vec2 fd{(sk.level(p + glm::vec2(e, 0)) - sk.level(p - glm::vec2(e, 0))) / (2 * e),
+                       (sk.level(p + glm::vec2(0, e)) - sk.level(p - glm::vec2(0, e))) / (2 * e)};
+    EXPECT_NEAR(f->gradient.x, fd.x, 2e-3f) << p.x << " " << p.y;
+    EXPECT_NEAR(f->gradient.y, fd.y, 2e-3f) << p.x << " " << p.y;
+  }
+}
+
+TEST(ContainerSkeleton, HomeIsTheRelativelyNearestSegmentInItsOwnPlane) {
+  SkeletonSegment thick, thin;
+  thick.a = {-5, 0, 0};
+  thick.b = {0, 0, 0};
+  thick.ra = thick.rb = 3.0f;
+  thick.va = 0;
+  thick.vb = 1;
+  thin.a = {0, 0, 0};
+  thin.b = {0, 0, 5};  // in the plane x = 0: normal x
+  thin.ra = thin.rb = 0.5f;
+  thin.normal = {1, 0, 0};
+  thin.va = 1;
+  thin.vb = 2;
+  thin.run = 1;
+  const ContainerSkeleton sk({thick, thin}, 0);
+  // 1.2 from the thin axis (2.4 radii), 1.5 from the thick one's end (0.5 radii): thick.
+  const auto h = sk.home({0.9f, 0.0f, 1.2f});
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(h->segment, 0);
+  EXPECT_TRUE(h->own);
+  EXPECT_NEAR(h->depth, 1.2f, 1e-5f) << "along the thick one's normal (z)";
+  EXPECT_NEAR(h->h, 0.9f, 1e-5f);
+  // Far along the thin one: its home, measured in its plane (x = 0).
+  const auto t = sk.home({0.2f, 0.3f, 4.0f});
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->segment, 1);
+  EXPECT_FALSE(t->own);
+  EXPECT_NEAR(t->depth, 0.2f, 1e-5f);
+  EXPECT_NEAR(t->h, 0.3f, 1e-5f);
+  // Only own segments are in the plane's graph.
+  EXPECT_EQ(sk.incident(1), std::vector<int>{0});
+  EXPECT_TRUE(sk.incident(2).empty());
+  // Bad segments are dropped.
+  SkeletonSegment bad = thick;
+  bad.ra = NAN;
+  EXPECT_TRUE(ContainerSkeleton({bad}, 0).empty());
+  // A home among one plane's segments only.
+  const auto only_thin = sk.home({0.9f, 0.0f, 1.2f}, 1);
+  ASSERT_TRUE(only_thin.has_value());
+  EXPECT_EQ(only_thin->segment, 1);
 }
 
 TEST(ContainerDistribution, DeterministicAndSeedSensitive) {
