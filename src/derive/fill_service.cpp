@@ -259,7 +259,7 @@ bool same_plane(const Frame& a, const Frame& b, float mean_radius) {
   return std::abs(glm::dot(b.origin - a.origin, a.n)) <= kSamePlaneOffset * mean_radius;
 }
 
-// A later plane's run (see the header, "Several planes").
+// A later plane's run (see the header, "Runs").
 struct PlaneRun {
   std::size_t part = 0;
   Frame frame;
@@ -268,8 +268,8 @@ struct PlaneRun {
 };
 
 // The container's painted skeletons, world space, each segment with the run of its part's
-// plane (see the header, "Several planes"): a point belongs to the run of the segment
-// nearest to it relative to its radius.
+// plane (see the header, "Skeleton"): a point belongs to the run of the segment nearest to
+// it relative to its radius.
 class PaintedBranches {
 public:
   void add(const PartGeometry& part, int run) {
@@ -319,8 +319,9 @@ struct JobInput {
   std::vector<std::uint32_t> element_ids;
   std::vector<ElementInfo> info;
   std::uint64_t seed = 1;
-  std::vector<PlaneRun> later;  // further skeleton planes, in part order
+  std::vector<PlaneRun> later;  // further runs' planes, in part order
   PaintedBranches painted;      // with several runs: which run fills a point
+  float thin_radius = 0.0f;     // of the container's painted skeletons (10th percentile)
 };
 
 // Every run's cross-section skeleton as synth::SkeletonSegment list in `frame`, each
@@ -368,6 +369,45 @@ synth::FieldView make_later_view(const Field& field, const PlaneRun& run) {
   v.bounds_min = run.lo;
   v.bounds_max = run.hi;
   return v;
+}
+
+// The cross-section raster needs this many cells across the container's thin radius (as
+// the painted regions' own, derive/shape_geometry.hpp), not as many as the mark grid has
+// across an element: it is field evaluations, one per cell.
+constexpr float kSectionCellsPerRadius = 8.0f;
+
+// Every run's FieldView (run 0 first, then `later` in order): the field in the run's
+// frame, the cross-section skeleton of every run's plane in that frame (raster cell: the
+// run's mark-grid cell, or 1/kSectionCellsPerRadius of the container's thin radius when
+// coarser), and which run fills a point (see the header, "Skeleton"). std::nullopt when
+// cancelled.
+std::optional<std::vector<synth::FieldView>> run_views(const JobInput& input, const JobControl& job) {
+  std::vector<Frame> frames{input.frame};
+  std::vector<synth::FieldView> views{make_view(input.field, input.frame)};
+  for (const PlaneRun& run : input.later) {
+    frames.push_back(run.frame);
+    views.push_back(make_later_view(input.field, run));
+  }
+  std::vector<Skeleton2D> sections;
+  for (std::size_t r = 0; r < frames.size(); ++r) {
+    const synth::FieldView& v = views[r];
+    const float side = std::max(v.bounds_max.x - v.bounds_min.x, v.bounds_max.y - v.bounds_min.y);
+    const CrossSectionFrame plane{frames[r].origin, frames[r].x, frames[r].y};
+    const float mark_cell = side / float(grid_resolution_for(v, input.elements));
+    auto sk = cross_section_skeleton(input.field, plane, v.bounds_min, v.bounds_max,
+                                     std::max(mark_cell, input.thin_radius / kSectionCellsPerRadius), job);
+    if (!sk) return std::nullopt;
+    sections.push_back(std::move(*sk));
+  }
+  for (std::size_t r = 0; r < frames.size(); ++r) {
+    views[r].skeleton = skeleton_in(sections, frames, frames[r]);
+    views[r].run = int(r);
+    if (!input.later.empty() && !input.painted.empty())
+      views[r].run_at = [painted = &input.painted, frame = frames[r]](glm::vec3 p) {
+        return painted->run_at(frame.to_world(p));
+      };
+  }
+  return views;
 }
 
 // World spheres already placed (exemplar elements, accepted clones), hashed on a cubic
@@ -492,6 +532,16 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
     auto input = std::make_shared<JobInput>();
     input->frame = *frame;
     input->seed = fill.seed;
+    if (const ShapeField* sf = geometry.shape_field(fill.container)) {
+      std::vector<float> radii;
+      for (const PartGeometry& pg : sf->parts) radii.insert(radii.end(), pg.skeleton.radii.begin(), pg.skeleton.radii.end());
+      std::erase_if(radii, [](float r) { return !(r > 0.0f) || !std::isfinite(r); });
+      if (!radii.empty()) {
+        const auto k = radii.begin() + std::ptrdiff_t(radii.size() / 10);
+        std::nth_element(radii.begin(), k, radii.end());
+        input->thin_radius = *k;
+      }
+    }
     input->field = *cfield;  // the job's own copy (see header)
     const synth::FieldView view = make_view(input->field, *frame);
     std::set<std::uint32_t> used;
@@ -529,8 +579,8 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       continue;
     }
 
-    // Further skeleton planes (see the header, "Several planes"), and which run each
-    // part's painted branches belong to.
+    // Further skeleton planes (see the header, "Runs"), and which run each part's painted
+    // branches belong to.
     const Shape& cshape = *cit->second;
     if (cshape.parts.size() > 1) {
       const ShapeField* sf = geometry.shape_field(fill.container);
@@ -601,35 +651,13 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       std::lock_guard run(slot->run);
       if (token.cancelled()) return;
       counter->started.fetch_add(1);
-      synth::FieldView view = make_view(input->field, input->frame);
-      // The container's cross-section skeleton in every run's plane, each raster at the
-      // run's mark-grid cell (see the header, "Skeleton").
-      std::vector<Frame> frames{input->frame};
-      std::vector<synth::FieldView> views{view};
-      for (const PlaneRun& run : input->later) {
-        frames.push_back(run.frame);
-        views.push_back(make_later_view(input->field, run));
+      // Every run's FieldView, skeleton and plane test included (nullopt: cancelled).
+      auto views = run_views(*input, token);
+      if (!views) {
+        slot->progress.store(1.0f);
+        return;
       }
-      std::vector<Skeleton2D> skeletons;
-      for (std::size_t r = 0; r < frames.size(); ++r) {
-        const synth::FieldView& v = views[r];
-        const float side = std::max(v.bounds_max.x - v.bounds_min.x, v.bounds_max.y - v.bounds_min.y);
-        const CrossSectionFrame plane{frames[r].origin, frames[r].x, frames[r].y};
-        auto sk = cross_section_skeleton(input->field, plane, v.bounds_min, v.bounds_max,
-                                         side / float(grid_resolution_for(v, input->elements)), token);
-        if (!sk) {
-          slot->progress.store(1.0f);
-          return;  // cancelled
-        }
-        skeletons.push_back(std::move(*sk));
-      }
-      view.skeleton = skeleton_in(skeletons, frames, input->frame);
-      view.run = 0;
-      auto run_at = [input](const Frame& frame) -> std::function<int(glm::vec3)> {
-        if (input->later.empty() || input->painted.empty()) return {};
-        return [input, frame](glm::vec3 p) { return input->painted.run_at(frame.to_world(p)); };
-      };
-      view.run_at = run_at(input->frame);
+      const synth::FieldView& view = views->front();
       std::size_t overlapping = 0;
       const float runs = float(1 + input->later.size());
       // World spheres placed so far, for the later planes' runs (only kept when there are).
@@ -668,10 +696,7 @@ void FillService::sync(const std::vector<ContainerFill>& fills, const std::vecto
       // Further skeleton planes, in part order (see the header, "Several planes").
       for (std::size_t r = 0; r < input->later.size(); ++r) {
         const PlaneRun& run = input->later[r];
-        synth::FieldView lview = views[r + 1];
-        lview.skeleton = skeleton_in(skeletons, frames, run.frame);
-        lview.run = int(r) + 1;
-        lview.run_at = run_at(run.frame);
+        const synth::FieldView& lview = (*views)[r + 1];
         std::size_t placed_here = 0;
         synth::ContainerSettings ls;
         ls.seed = run.seed;

@@ -15,32 +15,36 @@
 // scalis::kIso. The job works on its own copy of the Field (a few hundred primitives, a
 // copy costs microseconds), so GeometryService may rebuild or drop it meanwhile.
 //
-// Skeleton. Every painted part's flat skeleton graph (ShapeField::parts[k]: its points in
-// world space, radii, segments; a point used by no segment is a segment of length 0) goes
-// to each run as synth::SkeletonSegment list in that run's frame, with the part's plane
-// normal and vertex ids (point index + the points of the parts before); the segments of
-// the parts of that run's plane are `own` (walked there), the others only tell which run
-// a clone belongs to (synth/container_distribution.hpp: a run places clones only where an
-// own segment is their home). The synthesis' rows follow the relative depth below the
-// painted wall that this skeleton gives (synth/container_skeleton.hpp), not the summed
-// field's value. A part without primitives (erased, degenerate) or with a degenerate
-// plane is left out.
+// Runs. The container is filled plane by plane (paper 4.2: an iso-surface of a field made
+// by one or several flat skeleton graphs). Parts are grouped, in part order, by plane: a
+// part joins the first run whose plane is the same (normals within 10 degrees either sign
+// and origin within 0.25 x the elements' mean radius of it), else it starts one. Run 0 is
+// the first part's: the FieldView above. Each further run: FieldView in the frame of its
+// first part, bounds = that part's primitive support boxes (ShapeField::parts[k].bounds,
+// 8 corners into its frame). A branch painted over the vessel lies in a plane at the depth
+// of the surface under the pen (edit/shape_placement.hpp), so one painted in a later pass
+// from the same view has a run of its own too. Seed of a run (first part p): fill.seed +
+// 0x9E3779B97F4A7C15 * p; run 0's is fill.seed.
 //
-// Several planes (paper 4.2: the container is an iso-surface of a field made by one or
-// several flat skeleton graphs). Parts are grouped, in part order, by plane: a part joins
-// the first group whose plane is the same (normals within 10 degrees either sign and
-// origin within 0.25 x the elements' mean radius of it), else it starts one. Group 0 is
-// the first part's: the run above. Each further group gets its own run in the same job:
-// FieldView in the frame of its first part, bounds = that part's primitive support boxes
-// (ShapeField::parts[k].bounds, 8 corners into its frame). A branch painted over the
-// vessel lies in a plane at the depth of the surface under the pen (edit/shape_placement
-// .hpp), so one painted in a later pass from the same view is a group of its own too.
-// The exemplar is the SAME elements with the first run's analysis, given as it is
-// (synth::ContainerSettings::analysis): it is made in 3D, each element against its own
-// branch's segment (relative depth, spacing, angle to the skeleton, depth about its
-// branch's plane), so it holds in any plane; the elements serve as templates only there
-// (not placed again, not walk seeds). Seed of the run of group k (first part p):
-// fill.seed + 0x9E3779B97F4A7C15 * p. A clone of a later run is dropped when its sphere
+// Skeleton. Each run's view gets the skeleton of the container's cross-section in every
+// run's plane (derive/container_cross_section.hpp: the field's inside at z = 0 of that
+// frame over its bounds, skeletonised and centred on the field; raster cell = the run's
+// mark-grid cell, or an eighth of the container's thin radius - the 10th percentile of
+// its painted skeletons' radii - when that is coarser), in its own frame, each segment
+// tagged with its run; the synthesis walks its own
+// run's. Why the section and not the painted skeletons: see container_cross_section.hpp
+// (two strokes side by side skeletonise to a ladder; the field blends them into one band).
+// Which run fills a point (FieldView::run_at, with several runs): the run of the painted
+// skeleton segment (ShapeField::parts[k]: world points, radii) nearest to it relative to
+// its radius - a branch belongs to the pass that painted it, although its section shows
+// in the other runs' planes too. So each run fills its own branches, and each exemplar
+// element is measured against the section of its own branch's plane.
+//
+// Several planes. The exemplar is the SAME elements with the first run's analysis, given
+// as it is (synth::ContainerSettings::analysis): it is made in 3D against every run's
+// section (relative depth, spacing, angle to the skeleton, depth about the branch's
+// plane), so it holds in any plane; the elements serve as templates only there (not
+// placed again, not walk seeds). A clone of a later run is dropped when its sphere
 // penetrates a sphere already placed - the exemplar elements and every accepted clone of
 // earlier runs, world space - by more than overlap_tolerance x the smaller radius (within
 // a run, the synthesis checks its own). Its model maps the element's first-frame axes
@@ -50,8 +54,9 @@
 //
 // Still simplified: one flat skeleton per PART (a part is one plane; the paper's graphs
 // are the same thing); where two runs' branches meet, each fills up to where its own
-// segments stop being the nearest (relative to their radius), and the overlap test
-// settles the seam; iso-line cluster ids (CloneInstance::cluster) are per run.
+// painted skeleton stops being the nearest and the overlap test settles the seam; a later
+// run's section covers its part's support boxes only; iso-line cluster ids
+// (CloneInstance::cluster) are per run.
 //
 // Elements (the exemplar). Each listed element shape that exists, is not the container,
 // has painted parts and a non-empty field becomes a ContainerElement, taken from its

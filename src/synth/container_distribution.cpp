@@ -11,11 +11,10 @@ namespace bs::synth {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-// An element whose centre is within this fraction of its radius of the skeleton is on the
-// centre line: the two sides of its iso-line would be closer than its diameter and could
-// not both hold a row, so the row is one row along the skeleton (cells alternating about
-// the axis are that row's lateral spread). A painted skeleton's vertices can sit a third
-// of the radius off the axis near a free end, so a smaller fraction split a centre row.
+// A row whose elements are on average within this fraction of their radius of the
+// skeleton is the centre row: the two sides of its iso-line would be closer than an
+// element's diameter and could not both hold a row, so it is one row along the skeleton
+// (cells alternating about the axis are that row's lateral spread).
 constexpr float kRidgeFraction = 1.0f;
 // The inside test's sample radius, x the element's (see inside_sphere).
 constexpr float kSphereMargin = 1.05f;
@@ -607,8 +606,10 @@ private:
   }
 
   // One walk in direction dir0 from a projected seed; returns whether it looped back.
+  // `grace`: arc over which other walks' marks are passed (the way back from a seed
+  // starts on the marks of the way out).
   bool walk(int k, const IsoCluster& c, float target, glm::vec2 seed, glm::vec2 dir0, std::vector<int>& marks,
-            int walk_id, std::size_t& seq, Rng& rng) {
+            int walk_id, float grace, std::size_t& seq, Rng& rng) {
     float radius = 0.0f;
     glm::vec2 p = seed, t = tangent(p, dir0, &radius);
     const float spacing0 = local_spacing(c, radius);
@@ -649,7 +650,7 @@ private:
       arc_total += moved;
       if (arc_total > 2.0f * spacing0 && glm::length(p - seed) < 0.5f * spacing0) return true;
       const int ni = node_index(p);
-      if (ni >= 0 && marks[std::size_t(ni)] >= 0 && marks[std::size_t(ni)] != walk_id) return false;
+      if (ni >= 0 && marks[std::size_t(ni)] >= 0 && marks[std::size_t(ni)] != walk_id && arc_total > grace) return false;
       mark(marks, p, walk_id);
       if (arc >= next) {
         try_clone(k, c, p, t, radius, spacing, seq++, rng);
@@ -680,7 +681,10 @@ private:
       float radius = 0.0f;
       const glm::vec2 t0 = tangent(p, {1, 0}, &radius);
       try_clone(k, c, p, t0, radius, local_spacing(c, radius), seq++, rng);
-      if (!walk(k, c, target, p, t0, marks, id, seq, rng)) walk(k, c, target, p, -t0, marks, id, seq, rng);
+      // The way back is a walk of its own: it stops where it meets the way out (which,
+      // stopped at a crease, the way back can go round to).
+      if (!walk(k, c, target, p, t0, marks, id, 0.0f, seq, rng))
+        walk(k, c, target, p, -t0, marks, walks++, 3.0f * m_grid.cell, seq, rng);
     };
     // The cluster's own elements first (in their own plane), so the rows go on from them.
     for (int e : c.elements) {

@@ -1,37 +1,34 @@
 #pragma once
 // The container's skeleton as the container synthesis (container_distribution.hpp) reads
-// it. A painted container is the iso-surface of a SCALIS field made by one or several flat
-// skeleton graphs (paper 4.2), each segment carrying the painted radius at its ends; the
-// SCALIS kernel is a function of the distance to the skeleton relative to that radius, and
-// its iso-surface lies at the radius.
-//
-// Sections. A container filled plane by plane (derive/fill_service.hpp) has a skeleton per
-// plane, the skeleton of its cross-section there; each segment says which plane's
-// (`run`). The segments of the synthesis plane are its "own".
+// it: flat skeleton graphs, each segment with the container's radius along it (linear
+// between its ends). A SCALIS container's field is a function of the distance to its
+// skeleton relative to the radius there, and its surface lies at the radius; the caller
+// (derive/container_cross_section.hpp) gives the skeleton of the container's cross-section
+// in each plane it is filled in, and each segment says which plane's (`run`). The segments
+// of the synthesis plane are its "own".
 //
 // Relative depth. Over the own segments (x and y of their ends; z is the depth axis), a
 // point p of the plane has
 //   level(p) = max_k (1 - h_k(p) / r_k(p)),
-// h_k the in-plane distance from p to segment k, r_k the radius at its nearest point
-// (linear between the ends): 1 on the skeleton, 0 on the painted wall, negative outside,
-// and the same in a thin and a thick branch. The level set {level = c} is the container's
-// outline drawn with every radius scaled by (1 - c): the union of the capsules of radius
-// (1 - c) r_k. Its gradient is that of the maximising segment, -n / r + h / r^2 grad r (n
-// the unit direction from the nearest skeleton point, grad r the radius' slope along the
-// segment where the nearest point is interior); it is undefined on the skeleton itself
-// (h = 0), which the synthesis walks as a graph instead.
+// h_k the in-plane distance from p to segment k, r_k the radius at its nearest point: 1 on
+// the skeleton, 0 on the wall, negative outside, and the same in a thin and a thick
+// branch. The level set {level = c} is the container's outline drawn with every radius
+// scaled by (1 - c): the union of the capsules of radius (1 - c) r_k. Its gradient is that
+// of the maximising segment, -n / r + h / r^2 grad r (n the unit direction from the
+// nearest skeleton point, grad r the radius' slope along the segment where the nearest
+// point is interior); it is undefined on the skeleton itself (h = 0), which the synthesis
+// walks as a graph instead.
 //
-// Home of a 3D point (the segments of one plane, or of all): the segment with the smallest
-// 3D |p - s| / r,
-// with p's distance h to it measured in that segment's own plane (the component of p - s
-// along the plane's normal removed), that component as p's depth about the plane, and the
-// side of the segment p is on: where an exemplar element sits, whatever plane its branch
-// is in.
+// Home of a 3D point (among the segments of one plane, or of all): the segment with the
+// smallest 3D |p - s| / r, p's distance h to it measured in that segment's own plane (the
+// component of p - s along the plane's normal removed), that component as p's depth about
+// the plane, and the side of the segment p is on: where an exemplar element sits,
+// whatever plane its branch is in.
 //
 // Graph. Own segments meeting at a vertex share its id (SkeletonSegment::va / vb); a
-// segment of length ~0 (a point primitive: a painted dot) is a vertex of its own.
+// segment of length ~0 (a round blob's point) is a vertex of its own.
 //
-// Invalid segments (non-finite ends or radius <= 0, or a non-unit normal that cannot be
+// Invalid segments (non-finite ends or radius <= 0, or a normal that cannot be
 // normalised) are dropped when the skeleton is built.
 #include <algorithm>
 #include <optional>
@@ -45,7 +42,7 @@ namespace bs::synth {
 struct SkeletonSegment {
   glm::vec3 a{0.0f}, b{0.0f};  // ends, in the synthesis frame
   float ra = 1.0f, rb = 1.0f;  // the container's radius at a and b
-  glm::vec3 normal{0, 0, 1};   // the normal of the plane of the graph it belongs to
+  glm::vec3 normal{0, 0, 1};   // the normal of its graph's plane
   int va = -1, vb = -1;        // vertex ids, shared with the segments meeting there
   int run = 0;                 // the plane whose section it belongs to
 };

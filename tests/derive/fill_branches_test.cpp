@@ -18,8 +18,8 @@
 //   - density per branch within kDensityLo..kDensityHi of the exemplar's (the 0.7 to
 //     1.4);
 //   - inside: each clone's centre has value > iso, and 64 points of its sphere at
-//     kSphereCheck of its radius do (the service checks 26 at the full radius; between
-//     them a sphere against a curved wall can poke out by a few percent);
+//     kSphereCheck of its radius do (the synthesis checks 26 at 1.05 x the radius;
+//     between them a sphere against a curved wall can poke out by a few percent);
 //   - interpenetration: r_a + r_b - |c_a - c_b| <= overlap_tolerance (0.1) x min radius,
 //     + 1e-4 for rounding (the person's own cells may touch each other).
 #include <algorithm>

@@ -4,7 +4,7 @@
 //
 // Tolerances:
 //   - inside: each clone's centre has value > iso, and 64 points of its sphere at
-//     kSphereCheck = 0.95 of its radius do (the service checks 26 points at the full
+//     kSphereCheck = 0.95 of its radius do (the synthesis checks 26 points at 1.05 x the
 //     radius; between them a sphere against a curved wall can poke out by a few percent);
 //   - interpenetration: r_a + r_b - |c_a - c_b| <= overlap_tolerance (0.1) * min radius,
 //     + 1e-4 for float rounding;
@@ -32,7 +32,7 @@ namespace bs {
 namespace {
 
 constexpr float kSphereCheck = 0.95f;
-constexpr double kDensityLo = 0.5, kDensityHi = 2.0;
+constexpr double kDensityLo = 0.7, kDensityHi = 1.4;  // issue 8: every branch at the exemplar's density
 constexpr float kOverlapTol = 0.1f;  // ContainerSettings::overlap_tolerance's default
 constexpr std::uint32_t kVessel = 1;
 
@@ -474,10 +474,6 @@ TEST(FillService, CaseStudyTiming) {
 // plane. The cells are the trunk's exemplar (in the band only). With `second_in_front`
 // the branch is painted in the front plane instead (one skeleton plane).
 constexpr float kOrbitDeg = 75.0f;
-// Where the out-of-plane branch leaves the band the wall is saddle-shaped and the
-// service's 26 directions leave wider gaps: measured, one first-plane clone there (seed
-// 1) is inside at 0.93 of its radius at all 64 points, not 0.95.
-constexpr float kSphereCheckSaddle = 0.9f;
 Doc two_plane_doc(std::uint64_t seed = 1, bool second_in_front = false) {
   Doc d;
   Shape s;
@@ -530,7 +526,7 @@ TEST(FillService, BranchInAnotherPlaneIsFilledInsideAndApart) {
     all.push_back({p, c->bound(), false});
     if (!(field.value(p) > iso)) ++outside;
     for (const glm::vec3& o : dirs)
-      if (!(field.value(p + kSphereCheckSaddle * c->bound() * o) > iso)) {
+      if (!(field.value(p + kSphereCheck * c->bound() * o) > iso)) {
         ++outside;
         break;
       }
