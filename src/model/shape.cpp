@@ -47,4 +47,16 @@ glm::vec3 PlaneFrame::normal() const {
   return n / len;
 }
 
+AABB painted_bounds(const Shape& shape) {
+  AABB box;
+  for (const ShapePart& part : shape.parts)
+    for (const BrushStamp& st : part.region.stamps()) {
+      if (st.erase) continue;
+      const glm::vec3 c = part.frame.to_world(st.center);
+      box.grow(c - glm::vec3(st.radius));
+      box.grow(c + glm::vec3(st.radius));
+    }
+  return box;
+}
+
 }  // namespace bs

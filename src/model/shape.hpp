@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "implicit/aabb.hpp"
 #include "sketch/brush_region.hpp"
 
 namespace bs {
@@ -61,5 +62,12 @@ struct Shape {
   std::uint64_t revision = 0;  // stamped when this shape's input changes (model/document.hpp)
   bool operator==(const Shape&) const = default;
 };
+
+// The world box around a painted shape's paint stamps (each a ball of its radius at its
+// world centre; erasing stamps left out): where the person painted it. Its centre is the
+// shape's centre for "is it inside that container" and for the story (the field's own
+// bounds are its primitives' supports, three radii wider and lopsided at free ends).
+// Empty for an imported shape.
+AABB painted_bounds(const Shape& shape);
 
 }  // namespace bs

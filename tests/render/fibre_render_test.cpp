@@ -582,7 +582,7 @@ TEST_F(FibreRenderTest, GoldenSynthesizedFields) {
   const glm::ivec2 size{1200, 800};
   constexpr float kPanel = 4.4f;  // world units per panel: the domain (4 frames) and a margin
   std::vector<std::vector<synth::Stroke3D>> fields(exemplars.size());
-  std::vector<FibreDraw> draws;
+  std::vector<draw::RibbonSet> draws;
   std::vector<glm::vec2> panel_centre;
   const glm::vec4 ink{0.09f, 0.08f, 0.07f, 1.0f}, red{0.75f, 0.12f, 0.10f, 1.0f}, blue{0.25f, 0.35f, 0.8f, 1.0f};
   for (std::size_t i = 0; i < exemplars.size(); ++i) {
@@ -617,7 +617,7 @@ TEST_F(FibreRenderTest, GoldenSynthesizedFields) {
     const glm::vec2 domain_centre = 0.5f * (r->domain_min + r->domain_max);
     glm::mat4 m(1.0f);
     m[3] = glm::vec4(centre - domain_centre, 0.0f, 1.0f);
-    draws.push_back(FibreDraw{std::uint32_t(i + 1), 1, &out, m, 1.0f, 1, false});
+    draws.push_back(draw::RibbonSet{std::uint32_t(i + 1), 1, out, m, 1.0f, 1, false});
     panel_centre.push_back(centre);
   }
   Camera cam;

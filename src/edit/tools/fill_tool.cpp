@@ -74,7 +74,7 @@ bool FillTool::run(EditContext& ctx) {
   for (const Shape& shape : ctx.document().shapes) {
     if (shape.id == m_container) continue;
     glm::vec3 centre = shape.asset_offset;
-    if (const Field* f = ctx.geometry().field(shape.id); f && f->has_positive()) centre = f->bounds().center();
+    if (const AABB painted = painted_bounds(shape); !painted.empty()) centre = painted.center();
     else if (shape.asset.empty()) continue;
     if (container->value(centre) > float(scalis::kIso)) elements.push_back(shape.id);
   }
