@@ -45,6 +45,10 @@ options:
   --play SECONDS      then play the story that long in play mode (with --frames: the frames
                       of the played story only, for a video)
   --play-from SECONDS where the played story starts (default 0)
+  --threads N         worker threads for meshing and fillings (default: one per core, at
+                      least 2); the results are the same on any number
+  --story-digest FILE write a hash of every element's story state at each simulated second
+                      (headless; for determinism checks)
   --verbose           more messages
   --help, --version
 exit status: 0 success, 1 runtime failure, 2 bad command line or bad input file
@@ -95,15 +99,22 @@ std::expected<Options, std::string> parse_cli(const std::vector<std::string>& ar
                                (a == "--play" ? " above 0" : " from 0") + " up to a day");
       if (a == "--play") o.play_seconds = s;
       else o.play_from = s;
+    } else if (a == "--threads") {
+      auto v = value("a number of threads");
+      if (!v) return std::unexpected(v.error());
+      auto n = parse_int(*v);
+      if (!n || *n < 1 || *n > 64) return std::unexpected("option --threads: '" + *v + "' is not a whole number from 1 to 64");
+      o.threads = unsigned(*n);
     } else if (a == "--scene") {
       auto v = value("a file name");
       if (!v) return std::unexpected(v.error());
       o.scene = *v;
-    } else if (a == "--replay" || a == "--record" || a == "--screenshot" || a == "--frames" || a == "--export-gltf") {
+    } else if (a == "--replay" || a == "--record" || a == "--screenshot" || a == "--frames" || a == "--export-gltf" ||
+               a == "--story-digest") {
       auto v = value("a file name");
       if (!v) return std::unexpected(v.error());
       (a == "--replay" ? o.replay : a == "--record" ? o.record : a == "--screenshot" ? o.screenshot
-                       : a == "--frames" ? o.frames : o.export_gltf) = *v;
+                       : a == "--frames" ? o.frames : a == "--export-gltf" ? o.export_gltf : o.story_digest) = *v;
     } else {
       return std::unexpected("unknown option '" + a + "' (see biosketch --help)");
     }
@@ -111,6 +122,7 @@ std::expected<Options, std::string> parse_cli(const std::vector<std::string>& ar
   if ((!o.screenshot.empty() || !o.frames.empty()) && o.replay.empty() && !o.headless)
     return std::unexpected("--screenshot and --frames need --replay or --headless");
   if (o.play_seconds && !o.headless) return std::unexpected("--play needs --headless (it renders the story to --frames)");
+  if (!o.story_digest.empty() && !o.headless) return std::unexpected("--story-digest needs --headless");
   return o;
 }
 

@@ -25,6 +25,8 @@ struct Options {
   std::string scene;                    // --scene FILE: a scene file loaded at the start
   std::optional<double> play_seconds;   // --play SECONDS: play the story that long (after the replay)
   double play_from = 0.0;               // --play-from SECONDS: where the played story starts
+  unsigned threads = 0;                 // --threads N: worker threads (0: one per core, at least 2)
+  std::string story_digest;             // --story-digest FILE: a hash of the story's states each second
   bool verbose = false;
 };
 

@@ -6,12 +6,14 @@
 
 #include "app/frame.hpp"
 #include "app/load_trace_or_report.hpp"
+#include "core/atomic_file.hpp"
 #include "core/log.hpp"
 #include "core/sim_clock.hpp"
 #include "core/number_text.hpp"
 #include "platform/egl_surfaceless.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/png_io.hpp"
+#include "story/story_digest.hpp"
 
 namespace bs::app {
 
@@ -53,7 +55,7 @@ int run_headless(const Options& o) {
     return 1;
   }
 
-  Session session(size, true);
+  Session session(size, true, builtin_tools(), o.threads);
   if (!o.record.empty()) session.start_recording(o.record);
   if (!o.scene.empty() && !session.editor().apply(ActionEvent{"scene.load", o.scene, 0.0})) {
     log::error("cannot load the scene " + o.scene + " (see the message above)");
@@ -74,6 +76,17 @@ int run_headless(const Options& o) {
   const std::int64_t steps_per_frame = std::max<std::int64_t>(1, std::int64_t(kSimHz / o.frame_rate + 0.5));
   int frame_index = 0;
   int written = 0;
+  // --story-digest: one line per simulated second of the run, "<run step> <story step>
+  // <digest>", of the story the session shows then.
+  std::string digests;
+  auto note_digest = [&]() {
+    if (o.story_digest.empty() || session.steps() % std::int64_t(kSimHz) != 0) return;
+    const StoryState& st = session.editor().story_state();
+    char line[96];
+    std::snprintf(line, sizeof line, "%lld %lld %016llx\n", static_cast<long long>(session.steps()),
+                  static_cast<long long>(st.step), static_cast<unsigned long long>(story_digest(st)));
+    digests += line;
+  };
   target.bind();
   const bool replay_frames = !o.frames.empty() && !o.play_seconds;
   auto write_frame = [&]() {
@@ -86,6 +99,7 @@ int run_headless(const Options& o) {
   };
   while (session.replay_active() && !session.replay_finished()) {
     session.step();
+    note_digest();
     if (replay_frames && session.steps() % steps_per_frame == 0) {
       if (!write_frame()) return 1;
     }
@@ -99,7 +113,10 @@ int run_headless(const Options& o) {
     const std::int64_t steps = std::int64_t(std::llround(*o.play_seconds * kSimHz));
     for (std::int64_t k = 0; k <= steps; ++k) {
       if (!o.frames.empty() && k % steps_per_frame == 0 && !write_frame()) return 1;
-      if (k < steps) session.step();
+      if (k < steps) {
+        session.step();
+        note_digest();
+      }
     }
   }
   draw_session(renderer, session, size);
@@ -108,6 +125,12 @@ int run_headless(const Options& o) {
     log::info("screenshot written to " + o.screenshot);
   }
   if (written) log::info(std::to_string(written) + " frames written to " + o.frames);
+  if (!o.story_digest.empty()) {
+    if (auto r = write_file_atomic(o.story_digest, digests); !r) {
+      log::error(r.error());
+      return 1;
+    }
+  }
   if (!o.export_gltf.empty() && !session.export_gltf(o.export_gltf)) return 1;
   if (auto err = session.finish_recording()) {
     log::error(*err);

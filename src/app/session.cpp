@@ -8,8 +8,8 @@
 
 namespace bs::app {
 
-Session::Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools)
-    : m_view(view_px), m_editor(synchronous_geometry, tools), m_ui(tools, m_editor.actions()) {
+Session::Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools, unsigned worker_threads)
+    : m_view(view_px), m_editor(synchronous_geometry, tools, worker_threads), m_ui(tools, m_editor.actions()) {
   // The data files are optional: a kiosk with a broken layout keeps the built-in one.
   const auto layout = ui_path("layout.json"), theme = ui_path("theme.json");
   if (std::filesystem::exists(layout)) {

@@ -25,7 +25,9 @@ public:
   // synchronous_geometry: see Editor (true for headless replay, false for the live kiosk).
   // `tools` (which must outlive the session) makes the editor's tools, the vocabulary and
   // the toolbox's tool buttons.
-  Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools = builtin_tools());
+  // worker_threads: see Editor (0: as many as the machine has cores, at least 2).
+  Session(glm::ivec2 view_px, bool synchronous_geometry, const ToolTable& tools = builtin_tools(),
+          unsigned worker_threads = 0);
 
   // Live input from a device, stamped with the simulation time at which it is applied.
   // Pointer events go through palm rejection and UI hit testing first.

@@ -65,11 +65,11 @@ std::span<const Editor::Command> Editor::commands() {
   return kCommands;
 }
 
-Editor::Editor(bool synchronous_geometry, const ToolTable& tools)
+Editor::Editor(bool synchronous_geometry, const ToolTable& tools, unsigned worker_threads)
     : m_table(tools),
       m_actions(make_action_registry(tools)),
       m_synchronous_geometry(synchronous_geometry),
-      m_pool(std::make_unique<JobPool>(JobPool::default_threads())),
+      m_pool(std::make_unique<JobPool>(worker_threads ? worker_threads : JobPool::default_threads())),
       m_geometry(std::make_unique<GeometryService>(*m_pool)),
       m_fills(std::make_unique<FillService>(*m_pool)) {
   if (m_table.rows().empty()) throw std::invalid_argument("editor: the tool table is empty");

@@ -60,7 +60,10 @@ public:
   // synchronous_geometry: step() waits for meshing to finish, so meshes appear at the
   // same step on every run (headless replay, tests). The live kiosk passes false and
   // picks up meshes when they are ready.
-  explicit Editor(bool synchronous_geometry = true, const ToolTable& tools = builtin_tools());
+  // worker_threads: the job pool's threads (0: JobPool::default_threads()). Results are the
+  // same on any number (the determinism tests run 1 and 4).
+  explicit Editor(bool synchronous_geometry = true, const ToolTable& tools = builtin_tools(),
+                  unsigned worker_threads = 0);
   ~Editor();
   Editor(const Editor&) = delete;
   Editor& operator=(const Editor&) = delete;

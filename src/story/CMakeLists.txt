@@ -4,5 +4,6 @@
 add_library(bs_story
   timeline.cpp
   story_player.cpp
+  story_digest.cpp
 )
 target_link_libraries(bs_story PUBLIC bs_anim bs_model bs_core)

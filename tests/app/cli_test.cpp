@@ -67,3 +67,23 @@ TEST(Cli, ScreenshotNeedsSomethingToShow) {
 }
 
 }  // namespace bs::app
+
+namespace bs::app {
+namespace {
+
+TEST(Cli, ThreadsAndStoryDigest) {
+  auto o = parse_cli({"--headless", "--threads", "1", "--story-digest", "d.txt"});
+  ASSERT_TRUE(o) << o.error();
+  EXPECT_EQ(o->threads, 1u);
+  EXPECT_EQ(o->story_digest, "d.txt");
+  EXPECT_EQ(parse_cli({})->threads, 0u);  // one per core
+  for (auto args : std::vector<std::vector<std::string>>{
+           {"--threads", "0"}, {"--threads", "65"}, {"--threads", "two"}, {"--threads"}, {"--story-digest", "d.txt"}}) {
+    auto r = parse_cli(args);
+    ASSERT_FALSE(r) << args[0];
+    EXPECT_NE(r.error().find(args[0]), std::string::npos) << r.error();
+  }
+}
+
+}  // namespace
+}  // namespace bs::app

@@ -3,6 +3,7 @@
 // with BIOSKETCH_UPDATE_GOLDEN=1 after an intended visual change, and look at them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -56,9 +57,9 @@ float darkest_near(const RgbaImage& img, int x, int y, int r) {
   return m;
 }
 
-void check_golden(const std::string& name, const fs::path& trace) {
+void check_golden(const std::string& name, const fs::path& trace, const std::string& extra = "") {
   const fs::path shot = out_path(name + ".png");
-  const auto r = replay(trace, shot);
+  const auto r = replay(trace, shot, extra);
   ASSERT_EQ(r.exit_status, 0) << r.output;
   const fs::path golden = fs::path(BIOSKETCH_REPLAY_DIR) / "golden" / (name + ".png");
   if (const char* u = std::getenv("BIOSKETCH_UPDATE_GOLDEN"); u && std::string(u) == "1") {
@@ -80,6 +81,15 @@ TEST(ReplayGolden, BundledDemo) { check_golden("demo", fs::path(BIOSKETCH_CONTEN
 
 // Shaded shapes: the branching vessel with cells inside it, partly transparent.
 TEST(ReplayGolden, CaseStudy) { check_golden("case_study", fs::path(BIOSKETCH_CONTENT) / "traces" / "case_study.json"); }
+
+// A frame in the middle of the played story: the case study's trace, then its story played
+// from 0 for 0.5 s in play mode (the toolbox shows only what play needs, no arrows drawn):
+// the white cell halfway along its arrow (drawn in 1 s), fast out of the vessel, the
+// bacteria wandering.
+TEST(ReplayGolden, CaseStudyMidPlay) {
+  check_golden("case_study_mid_play", fs::path(BIOSKETCH_CONTENT) / "traces" / "case_study.json",
+               "--play 0.5 --play-from 0");
+}
 
 TEST(ReplayGolden, FibreField) {
   check_golden("fibre_field", fs::path(BIOSKETCH_CONTENT) / "traces" / "fibre_field.json");
@@ -104,6 +114,41 @@ TEST(Replay, IsDeterministic) {
   const auto ia = must_load(a), ib = must_load(b);
   ASSERT_EQ(ia.width, ib.width);
   EXPECT_TRUE(ia.pixels == ib.pixels) << "two replays of the same trace gave different pixels";
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The same trace gives the same story, bit for bit, on 1 and 4 worker threads: the digests
+// of every element's state at each simulated second (the replay, then 6 s of play), the
+// last frame's pixels and the glTF export's bytes. The case study's clones come from the
+// filling's job and its meshes from the meshing jobs, so both run on the pool.
+TEST(Replay, StoryIsTheSameOnOneAndFourThreads) {
+  const fs::path trace = fs::path(BIOSKETCH_CONTENT) / "traces" / "case_study.json";
+  std::string digests[2], glbs[2];
+  RgbaImage shots[2];
+  const unsigned threads[2] = {1, 4};
+  for (int k = 0; k < 2; ++k) {
+    const std::string tag = "threads_" + std::to_string(threads[k]);
+    const fs::path shot = out_path(tag + ".png"), digest = out_path(tag + ".digest"), glb = out_path(tag + ".glb");
+    const auto r = replay(trace, shot,
+                          "--threads " + std::to_string(threads[k]) + " --play 6 --story-digest " +
+                              shell_quote(digest.string()) + " --export-gltf " + shell_quote(glb.string()));
+    ASSERT_EQ(r.exit_status, 0) << r.output;
+    digests[k] = read_file(digest);
+    glbs[k] = read_file(glb);
+    shots[k] = must_load(shot);
+  }
+  // One line a simulated second (the replay is ~20 s, then 6 s of play).
+  EXPECT_GE(std::count(digests[0].begin(), digests[0].end(), '\n'), 20);
+  EXPECT_EQ(digests[0], digests[1]);
+  EXPECT_TRUE(shots[0].pixels == shots[1].pixels) << "1 and 4 threads gave different pixels";
+  EXPECT_FALSE(glbs[0].empty());
+  EXPECT_TRUE(glbs[0] == glbs[1]) << "1 and 4 threads gave different glTF exports";
 }
 
 // A trace that is not in the repo: seeded random pen strokes. The ink must be where the
