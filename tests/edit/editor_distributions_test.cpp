@@ -323,3 +323,56 @@ TEST(SceneFile, SaveAndLoadKeepExemplarsAndFills) {
 
 }  // namespace
 }  // namespace bs
+
+namespace bs {
+namespace {
+
+// A clone of a container filling is a story element: clones of a bacterium (which wanders
+// by default) wander too, each its own way, and stay inside the vessel.
+TEST(FillTool, ClonesOfAWanderingShapeWanderInsideTheVessel) {
+  Editor ed;
+  ed.set_view_aspect(1.6f);
+  double now = 0.0;
+  paint_vessel(ed, now);
+  act(ed, "shape.category", "bacterium");
+  for (float x : {0.3f, 0.45f, 0.6f}) {
+    stroke(ed, {x, 0.5f}, {x + 0.004f, 0.5f}, 4, 0.5f);
+    run_steps(ed, now, 1.0);
+  }
+  act(ed, "tool.fill");
+  stroke(ed, {0.75f, 0.5f}, {0.75f, 0.5f}, 2);
+  ASSERT_TRUE(act(ed, "fill.run"));
+  run_steps(ed, now, 0.1);
+  ASSERT_EQ(ed.fill_geometry().size(), 1u);
+  const FillGeometry& fill = ed.fill_geometry()[0];
+  ASSERT_GE(fill.clones.size(), 1u);
+  const std::uint32_t vessel = ed.document().shapes[0].id;
+  const Field* field = ed.geometry().field(vessel);
+  ASSERT_NE(field, nullptr);
+
+  ASSERT_TRUE(act(ed, "timeline.play"));
+  run_steps(ed, now, 10.0);
+  const auto& elements = ed.story_elements();
+  const auto& states = ed.story_state().elements;
+  ASSERT_EQ(elements.size(), states.size());
+  std::size_t clones = 0, moved = 0;
+  std::vector<glm::vec3> offsets;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    if (!elements[i].ref.is_clone()) continue;
+    ++clones;
+    EXPECT_EQ(elements[i].ref.fill, fill.id);
+    EXPECT_NE(elements[i].motion, nullptr) << "the source's random motion applies to its clones";
+    const ElementState& s = states[i].second;
+    if (glm::length(s.offset) > 1e-3f) ++moved;
+    offsets.push_back(s.offset);
+    EXPECT_GT(field->value(elements[i].rest_centre + s.offset), float(scalis::kIso)) << "clone " << elements[i].ref.clone;
+  }
+  EXPECT_EQ(clones, fill.clones.size());
+  EXPECT_EQ(moved, clones);
+  // Each its own way: no two clones moved alike.
+  for (std::size_t a = 0; a < offsets.size(); ++a)
+    for (std::size_t b = a + 1; b < offsets.size(); ++b) EXPECT_GT(glm::length(offsets[a] - offsets[b]), 1e-3f);
+}
+
+}  // namespace
+}  // namespace bs
