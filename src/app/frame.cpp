@@ -12,6 +12,10 @@ namespace {
 // Ribbon-set ids that no document field uses (document ids count up from 1): a tool's
 // guides take ids from here up.
 constexpr std::uint32_t kGuideDrawIdBase = 0xFFFFFF00u;
+// A shape's clones drawn as an item of their own (when they move and it does not, or the
+// other way round, or it is hidden): mesh-item id = the shape's id with this bit (document
+// ids count up from 1 and never reach it). Their mesh is then uploaded a second time.
+constexpr std::uint32_t kCloneItemIdBit = 0x80000000u;
 // Visible copies of a fibre volume in depth. Each costs about 1.5-2 ms of fill on llvmpipe
 // at 1280x800 (the far ones show the whole field, thin); the third is already faint.
 constexpr int kFibreLayers = 3;
@@ -69,20 +73,38 @@ void build_frame(Session& session, glm::ivec2 size_px, SessionFrame& out) {
     d.mesh_revision = editor.shape_mesh_revision(shape.id);
     d.mesh = mesh;
     d.material.color = shape.color;
-    const Placed p = placed({shape.id, 0, 0});
-    if (p.state) {
-      if (!p.state->visible) continue;
-      d.model = element_motion(*p.state, p.rest_centre);
-      d.material.color.a *= p.state->opacity;
-    }
-    d.moving = p.moves || clones_move.count(shape.id) > 0;
     for (const ToolOverlay::Emphasis& e : overlay.emphasis)
       if (e.shape == shape.id) {
         d.material.highlighted = e.highlighted;
         d.material.window = e.window;
       }
-    if (auto it = out.clones.find(shape.id); it != out.clones.end()) d.instances = it->second;
-    out.meshes.push_back(d);
+    draw::MeshItem clones = d;  // the clones: the source's material, their own placements
+    const Placed p = placed({shape.id, 0, 0});
+    bool shown = true;
+    if (p.state) {
+      shown = p.state->visible;
+      d.model = element_motion(*p.state, p.rest_centre);
+      d.material.color.a *= p.state->opacity;
+    }
+    d.moving = p.moves;
+    const auto it = out.clones.find(shape.id);
+    if (it == out.clones.end() || it->second.empty()) {
+      if (shown) out.meshes.push_back(d);
+      continue;
+    }
+    clones.instances = it->second;
+    clones.moving = clones_move.count(shape.id) > 0;
+    // One item when the shape and its clones draw alike (the mesh uploaded once), two when
+    // one of them moves and the other does not, or the shape is hidden.
+    if (shown && d.moving == clones.moving) {
+      d.instances = clones.instances;
+      out.meshes.push_back(d);
+      continue;
+    }
+    if (shown) out.meshes.push_back(d);
+    clones.id = shape.id | kCloneItemIdBit;
+    clones.model = glm::mat4(1.0f);
+    out.meshes.push_back(clones);
   }
 
   out.ribbons.clear();

@@ -189,8 +189,9 @@ void Editor::commit_region(const CommittedRegion& c) {
   if (!placed.extend_shape_id) {
     const Placement over = place_region(c.region, c.aspect, m_camera, other);
     if (over.extend_shape_id) {
-      const Field* host = m_geometry->field(*over.extend_shape_id);
-      const float depth = glm::dot(host->bounds().center() - m_camera.eye(), m_camera.forward());
+      // The host's middle under the brush (not its bounds' centre: a host made of parts at
+      // several depths has its centre where none of them is).
+      const float depth = over.depth;
       Camera at_host = m_camera;
       at_host.target = m_camera.eye() + m_camera.forward() * depth;
       at_host.distance = depth;

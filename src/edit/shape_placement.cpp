@@ -20,6 +20,27 @@ float median(std::vector<float> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5f * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The radius of the shape's skeleton nearest to p: over its positive segment and point
+// primitives (caps correct segment ends and have no skeleton of their own), the one whose
+// surface (distance to its axis minus its radius there) is nearest to p, and its radius at
+// the closest point; 0 when none reaches p.
+float local_radius(const Field& f, const glm::vec3& p) {
+  const glm::dvec3 q(p);
+  double best = std::numeric_limits<double>::infinity(), radius = 0.0;
+  for (const Primitive& s : f.primitives()) {
+    if (s.weight <= 0.0 || s.kind == Primitive::Kind::cap || !s.box.contains(p)) continue;
+    double t = 0.0;
+    if (s.kind == Primitive::Kind::segment) t = std::clamp(glm::dot(q - s.a, s.u), 0.0, s.length);
+    const double r = s.ra + s.slope * t;
+    const double gap = std::abs(glm::length(q - (s.a + t * s.u)) - r);
+    if (gap < best) {
+      best = gap;
+      radius = r;
+    }
+  }
+  return float(radius);
+}
+
 }  // namespace
 
 Placement place_region(const BrushRegion& view_region, float aspect, const Camera& cam_in,
@@ -43,7 +64,8 @@ Placement place_region(const BrushRegion& view_region, float aspect, const Camer
   // 2. Nearest hit per sample.
   struct Tally {
     std::size_t count = 0;
-    std::vector<float> depths;
+    std::vector<float> depths;  // of the surface seen (ties between shapes)
+    std::vector<float> middles;  // halfway between where the ray enters and leaves the shape
   };
   std::vector<Tally> tally(shapes.size());
   for (std::size_t k = 0; k < out.samples; ++k) {
@@ -67,6 +89,20 @@ Placement place_region(const BrushRegion& view_region, float aspect, const Camer
     if (best < shapes.size()) {
       tally[best].count++;
       tally[best].depths.push_back(glm::dot(best_point - eye, fwd));
+      // The middle of the shape under the ray: halfway to where the ray leaves it again
+      // (cast from just inside the entry: the first change of state from inside is the
+      // exit, mesh/ray_cast.hpp), but no deeper than the local skeleton's radius past the
+      // entry - a tube seen end on is "under" the brush at its near end, not halfway
+      // along its length.
+      const Field& f = *shapes[best].field;
+      const float len = std::max(glm::length(ray.direction), 1e-12f);
+      const float nudge = 0.01f * f.min_radius() / len;
+      float inside = 0.0f;  // along the ray, entry to middle, world units
+      if (const auto out_hit = ray_cast(f, Ray{best_point + ray.direction * nudge, ray.direction});
+          out_hit && std::isfinite(out_hit->t))
+        inside = 0.5f * glm::length(out_hit->point - best_point);
+      if (const float r = local_radius(f, best_point); r > 0.0f) inside = std::min(inside, r);
+      tally[best].middles.push_back(glm::dot(best_point + ray.direction * (inside / len) - eye, fwd));
     }
   }
 
@@ -89,7 +125,7 @@ Placement place_region(const BrushRegion& view_region, float aspect, const Camer
       float(tally[win].count) >= settings.min_hit_fraction * float(out.samples) && win_depth > 0.0f) {
     out.extend_shape_id = shapes[win].shape_id;
     out.hits = tally[win].count;
-    depth = win_depth;
+    depth = median(tally[win].middles);
   }
   out.depth = depth;
 

@@ -1,9 +1,12 @@
 #pragma once
 // Placing a committed view-space region in 3D (paper §4: "more complex shapes can be
 // created by sketching parts from different viewpoints and blending them by summing their
-// fields"). A region painted over an existing shape extends it, in a plane at the depth
-// of the surface under it; a region over empty space makes a new shape in the plane
-// through the camera's target.
+// fields"). A region painted over an existing shape extends it, in a plane through the
+// middle of that shape under it (halfway between where the view rays enter and leave it,
+// but no deeper than the local skeleton radius past the entry: a branch painted out of a
+// tube continues at the tube's axis, and one painted over a tube seen end on starts at its
+// near end); a
+// region over empty space makes a new shape in the plane through the camera's target.
 //
 // Input: view_region stamps in view units (u = x * aspect, v = y; edit/region_brush.hpp),
 // the aspect it was painted at, the camera it was painted through, and the shapes that
@@ -20,8 +23,11 @@
 //    smaller id). When its sample count is at least settings.min_hit_fraction of the
 //    samples (default 25%: a region that only grazes a shape's silhouette, or mostly lies
 //    beside it, makes a new shape), the region extends it and the plane depth is the
-//    median of its hits' depths along cam.forward(); otherwise a new shape with depth =
-//    cam.distance (the plane through cam.target).
+//    median, over its hits, of the depth along cam.forward() halfway between the hit and
+//    where that ray leaves the shape again, or one local skeleton radius past the hit if
+//    that is nearer; otherwise a new shape with depth =
+//    cam.distance (the plane through cam.target). (It was the surface's depth: a vessel
+//    extended pass by pass then stepped toward the camera by a radius per pass.)
 // 4. Plane frame: origin = eye + forward * depth, x_axis = cam.right(), y_axis = -cam.up().
 //    Every stamp, paint and erase, in order: centre = where its view ray meets the plane,
 //    in plane coordinates; radius * world_per_view_height(depth). The plane is

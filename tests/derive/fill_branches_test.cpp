@@ -482,13 +482,11 @@ std::string check(const Container& shape, Passes passes, const Exemplar& ex) {
 
 // The exemplars of every check: the trunk (branch 0) and an arm (branch 1), each with the
 // four patterns.
-void check_all(const Container& shape, std::initializer_list<Passes> passes, bool skip_s_passes_two_rows = false) {
+void check_all(const Container& shape, std::initializer_list<Passes> passes) {
   for (Passes p : passes)
     for (std::size_t b : {std::size_t(0), std::size_t(1)})
-      for (Pattern pat : {Pattern::centre, Pattern::alternating, Pattern::one_side, Pattern::two_rows}) {
-        if (skip_s_passes_two_rows && p == Passes::several && pat == Pattern::two_rows) continue;
+      for (Pattern pat : {Pattern::centre, Pattern::alternating, Pattern::one_side, Pattern::two_rows})
         check(shape, p, {b, 0.45f, pat});
-      }
 }
 
 // The case of the issue: a Y painted in one pass - each branch two strokes of the brush
@@ -526,19 +524,11 @@ TEST(FillBranches, TridentBranchesAtTheExemplarsDensity) {
 }
 
 // No junction: a long curved vessel, in one pass and in three consecutive passes.
-TEST(FillBranches, SSectionsAtTheExemplarsDensity) {
-  check_all(s_shape(), {Passes::one, Passes::several}, /*skip_s_passes_two_rows=*/true);
-}
-
-// KNOWN DEFECT (open, README "What is simplified"): the S painted in several passes, with
-// the skeleton fitting of the shape-fidelity work (curvature compensation), has one wall
-// of its trunk's bend nearer its painted axis than 0.45 of the painted half-width, so one
-// of the two rows of cells dabbed there lies just outside the vessel's field (0.97-0.98 of
-// the iso-value) and the exemplar loses it. Run with --gtest_also_run_disabled_tests.
-TEST(FillBranches, DISABLED_SPaintedInPassesHoldsTwoRowsAtItsBend) {
-  check(s_shape(), Passes::several, {0, 0.45f, Pattern::two_rows});
-  check(s_shape(), Passes::several, {1, 0.45f, Pattern::two_rows});
-}
+// Painted one third at a time, the S's later parts must lie on its axis (each pass in the
+// plane through the middle of what it extends): placed at the surface's depth, as they once
+// were, the vessel stepped toward the camera by a radius per pass and the cells dabbed
+// over its first third in two rows lay half outside it.
+TEST(FillBranches, SSectionsAtTheExemplarsDensity) { check_all(s_shape(), {Passes::one, Passes::several}); }
 
 // The painted document's fill, recomputed by a fresh service on pools of 1 and 3 threads:
 // the same clones bit for bit (and the editor's own).

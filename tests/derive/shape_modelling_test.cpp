@@ -224,13 +224,14 @@ TEST(ShapeModelling, RegionFromAViewOrbitedBy90DegreesBlendsIntoOneShape) {
   ASSERT_TRUE(second.extend_shape_id.has_value());
   EXPECT_EQ(*second.extend_shape_id, shapes[0].id);
   EXPECT_EQ(shapes[0].parts.size(), 2u);
-  // Its plane lies at the band's near end (the cap at x = -len/2 - r from the target).
+  // Its plane lies at the band's near end (the cap at x = -len/2 - r from the target): a
+  // local radius behind where the rays enter the rounded cap (shape_placement.hpp).
   const float s0 = Camera{}.world_per_view_height(Camera{}.distance);
   const float half_len = 0.25f * kAspect * s0, r = 0.05f * s0;
-  // The median hit lies part way down the rounded cap, tip at half_len + r (within the
-  // caps' 7%): allow from just before the tip to half a radius behind it.
-  EXPECT_GT(second.depth, cam.distance - half_len - r - 0.1f * r);
-  EXPECT_LT(second.depth, cam.distance - half_len - r + 0.5f * r);
+  // The median hit lies part way down the cap, tip at half_len + r (within the caps' 7%):
+  // from just before the tip to half a radius behind it, then one radius deeper.
+  EXPECT_GT(second.depth, cam.distance - half_len - r - 0.1f * r + 0.9f * r);
+  EXPECT_LT(second.depth, cam.distance - half_len - r + 0.5f * r + 1.1f * r);
   EXPECT_NEAR(glm::dot(second.part.frame.normal(), glm::vec3(-1, 0, 0)), 1.0f, 1e-4f);
   const TriMesh m = test::mesh_shape(shapes[0]);
   expect_closed(m);
@@ -246,7 +247,7 @@ TEST(ShapeModelling, RegionFromAViewOrbitedBy90DegreesBlendsIntoOneShape) {
   Placement l;
   paint(shapes2, top, 0.03f, {test::polyline({{0.5f, 0.5f}, {0.6f, 0.5f}, {0.6f, 0.72f}}, kAspect)}, &l);
   ASSERT_EQ(shapes2.size(), 1u);
-  EXPECT_NEAR(l.depth, top.distance - r, 0.15f * r);
+  EXPECT_NEAR(l.depth, top.distance, 0.15f * r);  // through the band's middle (its axis)
   const TriMesh m2 = test::mesh_shape(shapes2[0]);
   expect_closed(m2);
   EXPECT_EQ(test::component_count(m2), 1u);

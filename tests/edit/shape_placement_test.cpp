@@ -56,22 +56,36 @@ TEST(ShapePlacement, OverEmptySpaceMakesANewShapeOnTheTargetPlane) {
   }
 }
 
-TEST(ShapePlacement, OverASphereExtendsItAtTheSurfaceDepth) {
+// The extension lies in the plane through the shape's middle under the brush (halfway
+// between where each ray enters and leaves it), so a tube extended pass by pass stays on
+// its axis. (Until the S vessels of tests/derive/fill_branches_test.cpp showed it, the rule
+// was the surface's depth: each pass then stepped toward the camera by a radius.)
+TEST(ShapePlacement, OverASphereExtendsItThroughItsMiddle) {
   Camera cam;
   const float R = 8.0f;
   Field sphere, other;
   sphere.add_point(cam.target, R);
   other.add_point(cam.target + glm::vec3(0, 0, -30.0f), 20.0f);  // behind: hidden by the sphere
   const PlacementTarget targets[] = {{3, &other}, {5, &sphere}};
-  // A small disc at the view centre: every ray meets the sphere's front near depth 80 - R.
+  // A small disc at the view centre: every ray enters the sphere near depth 80 - R and
+  // leaves it near 80 + R; the plane goes through its centre, not the one behind it.
   const Placement p = place_region(disc_region({0.5f, 0.5f}, 0.02f), kAspect, cam, targets);
   ASSERT_TRUE(p.extend_shape_id.has_value());
   EXPECT_EQ(*p.extend_shape_id, 5u);
   EXPECT_EQ(p.hits, p.samples);
-  EXPECT_NEAR(p.depth, cam.distance - R, 0.01f);
-  EXPECT_NEAR(glm::distance(p.part.frame.origin, cam.target + glm::vec3(0, 0, R)), 0.0f, 0.01f);
-  // The radius is scaled at the surface depth, not the target's.
-  EXPECT_NEAR(p.part.region.stamps()[0].radius, 0.02f * cam.world_per_view_height(cam.distance - R), 1e-4f);
+  EXPECT_NEAR(p.depth, cam.distance, 0.01f);
+  EXPECT_NEAR(glm::distance(p.part.frame.origin, cam.target), 0.0f, 0.01f);
+  // The radius is scaled at the plane's depth.
+  EXPECT_NEAR(p.part.region.stamps()[0].radius, 0.02f * cam.world_per_view_height(cam.distance), 1e-4f);
+  // A long shape seen end on (a row of spheres of radius 4 along the view axis, its near
+  // end at depth 80 - 12 - 4 = 64): the plane lies a local radius behind where the rays
+  // enter it, at its near end, not halfway along its length (80).
+  Field row;
+  for (int k = -3; k <= 3; ++k) row.add_point(cam.target + glm::vec3(0, 0, 4.0f * float(k)), 4.0f);
+  const PlacementTarget row_target[] = {{7, &row}};
+  const Placement sl = place_region(disc_region({0.5f, 0.5f}, 0.01f), kAspect, cam, row_target);
+  ASSERT_TRUE(sl.extend_shape_id.has_value());
+  EXPECT_NEAR(sl.depth, 68.0f, 1.5f);
 
   // A band mostly beside the sphere (less than 25% of samples over it) makes a new shape.
   const float sphere_view = R / cam.world_per_view_height(cam.distance);  // ~0.14 view heights
@@ -84,7 +98,7 @@ TEST(ShapePlacement, OverASphereExtendsItAtTheSurfaceDepth) {
                                    cam, targets);
   ASSERT_TRUE(h.extend_shape_id.has_value());
   EXPECT_EQ(*h.extend_shape_id, 5u);
-  EXPECT_LT(h.depth, cam.distance - 0.5f * R);
+  EXPECT_NEAR(h.depth, cam.distance, 0.05f * R);
 }
 
 TEST(ShapePlacement, MostHitShapeWinsAndTiesGoToTheNearest) {
@@ -114,7 +128,7 @@ TEST(ShapePlacement, MostHitShapeWinsAndTiesGoToTheNearest) {
   const Placement f = place_region(disc_region({0.5f, 0.5f}, 0.01f), kAspect, cam, behind);
   ASSERT_TRUE(f.extend_shape_id.has_value());
   EXPECT_EQ(*f.extend_shape_id, 2u);
-  EXPECT_NEAR(f.depth, cam.distance - 34.0f, 0.05f);
+  EXPECT_NEAR(f.depth, cam.distance - 30.0f, 0.05f);  // through the front sphere's middle
 }
 
 TEST(ShapePlacement, PlaneAxesFollowTheCameraAfterAnOrbit) {
