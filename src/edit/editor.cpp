@@ -105,9 +105,11 @@ std::uint64_t Editor::shape_mesh_revision(std::uint32_t id) const {
 std::expected<void, std::string> Editor::export_gltf(const std::string& path) {
   wait_for_geometry();
   m_fills->wait_idle();
-  m_fills->collect();
+  // Clones just placed are story elements too: the story is exported with all of them.
+  if (m_fills->collect()) sync_story();
   return export_scene_glb(path, m_doc,
-                          {[this](std::uint32_t id) { return shape_mesh(id); }, m_fibres.fields(), m_fills->fills()});
+                          {[this](std::uint32_t id) { return shape_mesh(id); }, m_fibres.fields(), m_fills->fills(),
+                           m_story.elements()});
 }
 
 void Editor::set_view_aspect(float aspect) {

@@ -111,7 +111,8 @@ public:
   // number that changes whenever that mesh does (for GPU uploads).
   const TriMesh* shape_mesh(std::uint32_t id) const override;
   std::uint64_t shape_mesh_revision(std::uint32_t id) const;
-  // Waits for meshing, then writes every shape to binary glTF; an error message on failure.
+  // Waits for meshing and fillings, then writes every shape, fibre field and clone to binary
+  // glTF, the story as its animation (io/scene_export.hpp); an error message on failure.
   std::expected<void, std::string> export_gltf(const std::string& path);
   // Fibre fields as drawn: synthesized and lifted, or the exemplar being sketched.
   const std::vector<FibreGeometry>& fibre_geometry() const { return m_fibres.fields(); }

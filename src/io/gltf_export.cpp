@@ -79,6 +79,7 @@ std::size_t append_aligned(std::vector<unsigned char>& bin, const void* data, st
   return offset;
 }
 
+// target 0: none (animation data, which is never a vertex or index buffer).
 int add_view(tinygltf::Model& model, std::vector<unsigned char>& bin, const void* data,
              std::size_t bytes, int target) {
   tinygltf::BufferView view;
@@ -359,6 +360,105 @@ std::expected<tinygltf::Node, std::string> make_node(const ExportNode& n, std::s
   return node;
 }
 
+const char* path_name(ExportPath p) {
+  switch (p) {
+    case ExportPath::translation: return "translation";
+    case ExportPath::rotation: return "rotation";
+    case ExportPath::scale: return "scale";
+  }
+  return "unknown";
+}
+
+// Checks one channel and gives its values as written: translations in metres, unit
+// quaternions (x, y, z, w), scales as they are.
+std::expected<std::vector<float>, std::string> channel_values(const ExportChannel& c, const std::string& who,
+                                                              double unit) {
+  if (c.times.empty()) return Fail(who + ": no keys");
+  for (std::size_t k = 0; k < c.times.size(); ++k) {
+    const float t = c.times[k];
+    if (!std::isfinite(t) || t < 0.0f)
+      return Fail(who + ": key " + std::to_string(k) + " has the time " + std::to_string(t) +
+                  ", not a finite time >= 0");
+    if (k > 0 && !(t > c.times[k - 1]))
+      return Fail(who + ": key times must strictly increase (key " + std::to_string(k) + ")");
+  }
+  const bool rotation = c.path == ExportPath::rotation;
+  const std::size_t count = rotation ? c.rotations.size() : c.vectors.size();
+  if (count != c.times.size())
+    return Fail(who + ": " + std::to_string(count) + " values for " + std::to_string(c.times.size()) + " keys");
+  std::vector<float> out;
+  out.reserve(count * (rotation ? 4 : 3));
+  for (std::size_t k = 0; k < count; ++k) {
+    if (rotation) {
+      const glm::dquat q(c.rotations[k]);
+      const double len = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+      if (!std::isfinite(len) || len < 1e-12)
+        return Fail(who + ": key " + std::to_string(k) + " is not a valid quaternion");
+      const glm::dquat u = q / len;
+      out.insert(out.end(), {float(u.x), float(u.y), float(u.z), float(u.w)});
+      continue;
+    }
+    const double f = c.path == ExportPath::translation ? unit : 1.0;
+    const glm::dvec3 v = glm::dvec3(c.vectors[k]) * f;
+    const glm::vec3 written(v);
+    if (!finite(c.vectors[k]) || !finite(written))
+      return Fail(who + ": key " + std::to_string(k) + " has a non-finite value");
+    out.insert(out.end(), {written.x, written.y, written.z});
+  }
+  return out;
+}
+
+// One animation: a LINEAR sampler per channel; key times stored once per distinct list.
+// Channels that drive a node left out of the file are left out; so is an animation with
+// no channel left.
+std::expected<void, std::string> add_animation(tinygltf::Model& model, std::vector<unsigned char>& bin,
+                                               const ExportAnimation& a, std::size_t ai,
+                                               const std::vector<int>& node_of, std::size_t node_count,
+                                               double unit) {
+  tinygltf::Animation out;
+  out.name = utf8_name(a.name);
+  std::map<std::vector<float>, int> times_accessor;
+  std::map<std::pair<std::size_t, ExportPath>, std::size_t> driven;  // (node, path) -> channel
+  const std::string anim_who = describe("animation", "animations", ai, a.name);
+  for (std::size_t ci = 0; ci < a.channels.size(); ++ci) {
+    const ExportChannel& c = a.channels[ci];
+    const std::string who = anim_who + " channel " + std::to_string(ci);
+    if (c.node >= node_count)
+      return Fail(who + ": drives node " + std::to_string(c.node) + ", which does not exist");
+    if (auto [it, inserted] = driven.emplace(std::pair(c.node, c.path), ci); !inserted)
+      return Fail(who + ": node " + std::to_string(c.node) + "'s " + path_name(c.path) +
+                  " is already driven by channel " + std::to_string(it->second));
+    auto values = channel_values(c, who, unit);
+    if (!values) return Fail(values.error());
+    if (node_of[c.node] < 0) continue;
+
+    auto [t, fresh] = times_accessor.try_emplace(c.times, -1);
+    if (fresh) {
+      const int view = add_view(model, bin, c.times.data(), c.times.size() * sizeof(float), 0);
+      t->second = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, c.times.size());
+      // The spec requires the bounds of animation inputs.
+      model.accessors[std::size_t(t->second)].minValues = {c.times.front()};
+      model.accessors[std::size_t(t->second)].maxValues = {c.times.back()};
+    }
+    const bool rotation = c.path == ExportPath::rotation;
+    const int view = add_view(model, bin, values->data(), values->size() * sizeof(float), 0);
+    const int output = add_accessor(model, view, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                    rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3, c.times.size());
+    tinygltf::AnimationSampler sampler;
+    sampler.input = t->second;
+    sampler.output = output;
+    sampler.interpolation = "LINEAR";
+    out.samplers.push_back(std::move(sampler));
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(out.samplers.size() - 1);
+    channel.target_node = node_of[c.node];
+    channel.target_path = path_name(c.path);
+    out.channels.push_back(std::move(channel));
+  }
+  if (!out.channels.empty()) model.animations.push_back(std::move(out));
+  return {};
+}
+
 std::expected<std::string, std::string> build_glb(const ExportScene& scene) {
   const double unit = scene.unit_to_metres;
   if (!std::isfinite(unit) || unit <= 0.0)
@@ -399,10 +499,16 @@ std::expected<std::string, std::string> build_glb(const ExportScene& scene) {
       case ExportGeometry::mesh: return {&mesh_used, "meshes"};
       case ExportGeometry::lines: return {&lines_used, "lines"};
       case ExportGeometry::points: return {&points_used, "points"};
+      case ExportGeometry::none: return {nullptr, "none"};
     }
     return {nullptr, "unknown geometry"};
   };
   for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const int parent = nodes[i].parent;
+    if (parent != -1 && !(parent >= 0 && std::size_t(parent) < i))
+      return Fail(describe("node", "nodes", i, nodes[i].name) + ": its parent " + std::to_string(parent) +
+                  " is not an earlier node");
+    if (nodes[i].kind == ExportGeometry::none) continue;
     auto [flags, array] = used_flag(nodes[i].kind);
     if (flags == nullptr || nodes[i].index >= flags->size())
       return Fail(describe("node", "nodes", i, nodes[i].name) + ": references " + array + "[" +
@@ -432,20 +538,34 @@ std::expected<std::string, std::string> build_glb(const ExportScene& scene) {
 
   tinygltf::Scene gscene;
   gscene.name = "scene";
+  std::vector<int> node_of(nodes.size(), -1);  // glTF node per ExportNode; -1 = left out
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ExportNode& n = nodes[i];
-    const std::vector<int>& table = n.kind == ExportGeometry::mesh    ? mesh_of
-                                    : n.kind == ExportGeometry::lines ? lines_of
-                                                                      : points_of;
-    const int mesh = table[n.index];
+    int mesh = -1;
+    if (n.kind != ExportGeometry::none) {
+      const std::vector<int>& table = n.kind == ExportGeometry::mesh    ? mesh_of
+                                      : n.kind == ExportGeometry::lines ? lines_of
+                                                                        : points_of;
+      mesh = table[n.index];
+    }
     auto node = make_node(n, i, mesh, unit);
     if (!node) return Fail(node.error());
-    if (mesh < 0) continue;  // empty geometry: nothing to place
+    if (n.kind != ExportGeometry::none && mesh < 0) continue;  // empty geometry: nothing to place
+    if (n.parent >= 0 && node_of[std::size_t(n.parent)] < 0) continue;  // its parent was left out
     model.nodes.push_back(std::move(*node));
-    gscene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    const int index = static_cast<int>(model.nodes.size() - 1);
+    node_of[i] = index;
+    if (n.parent >= 0)
+      model.nodes[std::size_t(node_of[std::size_t(n.parent)])].children.push_back(index);
+    else
+      gscene.nodes.push_back(index);
   }
   model.scenes.push_back(std::move(gscene));
   model.defaultScene = 0;
+
+  for (std::size_t a = 0; a < scene.animations.size(); ++a)
+    if (auto ok = add_animation(model, bin, scene.animations[a], a, node_of, nodes.size(), unit); !ok)
+      return Fail(ok.error());
 
   if (bin.size() > kMaxGlbBytes) return Fail("the scene is too large for one GLB file (4 GiB)");
   if (!bin.empty()) {

@@ -9,6 +9,7 @@
 #include "derive/fibre_service.hpp"
 #include "derive/fill_service.hpp"
 #include "io/gltf_export.hpp"
+#include "io/story_animation.hpp"
 
 namespace bs {
 
@@ -74,32 +75,71 @@ std::expected<void, std::string> export_scene_glb(const std::filesystem::path& p
   }
   for (const FibreGeometry& g : geometry.fibres) add_fibres(scene, g);
 
-  bool any_clone = false;
-  for (const FillGeometry& f : geometry.fills) any_clone = any_clone || !f.clones.empty();
-  if (any_clone) {
-    // With explicit nodes every geometry needs its own: shapes and fibres at the identity.
-    for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-      scene.nodes.push_back({scene.meshes[i].name, ExportGeometry::mesh, i});
-    for (std::size_t i = 0; i < scene.lines.size(); ++i)
-      scene.nodes.push_back({scene.lines[i].name, ExportGeometry::lines, i});
-    for (std::size_t i = 0; i < scene.points.size(); ++i)
-      scene.nodes.push_back({scene.points[i].name, ExportGeometry::points, i});
-    for (const FillGeometry& f : geometry.fills) {
-      for (std::size_t n = 0; n < f.clones.size(); ++n) {
-        const CloneInstance& c = f.clones[n];
-        auto it = mesh_index.find(c.source);
-        if (it == mesh_index.end()) continue;  // its source has no mesh yet
-        // Clone models are rigid (a turn about the skeleton plane's normal and a move).
-        ExportNode node;
-        node.name = "clone " + std::to_string(f.id) + "." + std::to_string(n) + " of " + std::to_string(c.source);
-        node.kind = ExportGeometry::mesh;
-        node.index = it->second;
-        node.translation = glm::vec3(c.model[3]);
-        node.rotation = glm::quat_cast(glm::mat3(c.model));
-        scene.nodes.push_back(std::move(node));
-      }
+  const StoryAnimation story = sample_story_animation(geometry.story, doc.events);
+  std::map<ElementRef, const ElementTrack*> track_of;
+  for (const ElementTrack& t : story.elements) track_of[t.ref] = &t;
+  ExportAnimation animation;
+  animation.name = "story";
+
+  // One node for an element at rest, else the moving node and its mesh under it (see the
+  // header). `placement` is where the mesh sits when at rest (a clone's model).
+  auto place = [&](const ElementRef& ref, std::string name, std::size_t mesh, const glm::mat4& placement) {
+    auto it = track_of.find(ref);
+    ExportNode node;
+    node.kind = ExportGeometry::mesh;
+    node.index = mesh;
+    // Placements are rigid (clones: a turn about the skeleton plane's normal and a move).
+    node.translation = glm::vec3(placement[3]);
+    node.rotation = glm::quat_cast(glm::mat3(placement));
+    if (it == track_of.end()) {
+      node.name = std::move(name);
+      scene.nodes.push_back(std::move(node));
+      return;
+    }
+    const ElementTrack& t = *it->second;
+    const std::size_t mover = scene.nodes.size();
+    ExportNode moving;
+    moving.name = name;
+    moving.kind = ExportGeometry::none;
+    moving.translation = t.translation;
+    moving.rotation = t.rotation;
+    moving.scale = glm::vec3(t.scale);
+    scene.nodes.push_back(std::move(moving));
+    node.name = name + " mesh";
+    node.translation -= t.rest_centre;
+    node.parent = int(mover);
+    scene.nodes.push_back(std::move(node));
+    if (!t.translation_times.empty())
+      animation.channels.push_back({mover, ExportPath::translation, t.translation_times, t.translations, {}});
+    if (!t.rotation_times.empty())
+      animation.channels.push_back({mover, ExportPath::rotation, t.rotation_times, {}, t.rotations});
+    if (!t.scale_times.empty()) {
+      std::vector<glm::vec3> scales;
+      for (float s : t.scales) scales.push_back(glm::vec3(s));
+      animation.channels.push_back({mover, ExportPath::scale, t.scale_times, std::move(scales), {}});
+    }
+  };
+
+  // Explicit nodes: the order (shapes, fibres, clones) and names are those the implicit
+  // one-node-per-geometry rule gives, so a still scene comes out as it always has.
+  for (const auto& shape : doc.shapes)
+    if (auto it = mesh_index.find(shape.id); it != mesh_index.end())
+      place({shape.id, 0, 0}, scene.meshes[it->second].name, it->second, glm::mat4(1.0f));
+  for (std::size_t i = 0; i < scene.lines.size(); ++i)
+    scene.nodes.push_back({scene.lines[i].name, ExportGeometry::lines, i});
+  for (std::size_t i = 0; i < scene.points.size(); ++i)
+    scene.nodes.push_back({scene.points[i].name, ExportGeometry::points, i});
+  for (const FillGeometry& f : geometry.fills) {
+    for (std::size_t n = 0; n < f.clones.size(); ++n) {
+      const CloneInstance& c = f.clones[n];
+      auto it = mesh_index.find(c.source);
+      if (it == mesh_index.end()) continue;  // its source has no mesh yet
+      place({c.source, f.id, std::uint32_t(n)},
+            "clone " + std::to_string(f.id) + "." + std::to_string(n) + " of " + std::to_string(c.source), it->second,
+            c.model);
     }
   }
+  if (!animation.channels.empty()) scene.animations.push_back(std::move(animation));
   return export_glb(path, scene);
 }
 
