@@ -73,8 +73,9 @@ ElementTrack reduce(const anim::SimElement& e, const Samples& s, const std::vect
   if (!constant(s.translation)) {
     auto miss = [&](std::size_t a, std::size_t b, std::size_t k) {
       const double u = weight(times, a, b, k);
-      const glm::dvec3 p = glm::dvec3(s.translation[a]) * (1.0 - u) + glm::dvec3(s.translation[b]) * u;
-      return glm::length(p - glm::dvec3(s.translation[k]));
+      // a + (b - a) u, not a (1 - u) + b u: exact where a and b are equal.
+      const glm::dvec3 ta(s.translation[a]), tb(s.translation[b]);
+      return glm::length(ta + (tb - ta) * u - glm::dvec3(s.translation[k]));
     };
     for (std::size_t k : reduce_keys(n, miss, share)) {
       t.translation_times.push_back(times[k]);
@@ -96,7 +97,8 @@ ElementTrack reduce(const anim::SimElement& e, const Samples& s, const std::vect
   if (!constant(s.scale)) {
     auto miss = [&](std::size_t a, std::size_t b, std::size_t k) {
       const double u = weight(times, a, b, k);
-      return std::fabs(double(s.scale[a]) * (1.0 - u) + double(s.scale[b]) * u - double(s.scale[k])) * radius;
+      const double sa = s.scale[a], sb = s.scale[b];
+      return std::fabs(sa + (sb - sa) * u - double(s.scale[k])) * radius;
     };
     for (std::size_t k : reduce_keys(n, miss, share)) {
       t.scale_times.push_back(times[k]);
