@@ -13,6 +13,7 @@
 #include "input/trace_player.hpp"
 #include "core/job_pool.hpp"
 #include "edit/editor.hpp"
+#include "io/story_animation.hpp"
 #include "io/trace_file.hpp"
 #include "derive/fibre_service.hpp"
 #include "derive/fill_service.hpp"
@@ -205,6 +206,27 @@ void register_core_steps(Registry& registry) {
                     player->state_at(std::int64_t(33.3 * kSimHz));
                   });
                 }});
+  auto export_keys = std::make_shared<std::string>();  // what the last run kept, for the note
+  registry.add({"story for export (case study)",
+                "the case study's story sampled at every step over its exported length through a story player, "
+                "and its keys reduced (io/story_animation.hpp; no file written)",
+                [export_keys] {
+                  auto in = std::make_shared<StoryInput>();
+                  return std::function<void()>([in, keys = export_keys] {
+                    const StoryAnimation a = sample_story_animation(in->elements, in->editor.document().events);
+                    std::size_t n = 0, channels = 0;
+                    for (const ElementTrack& t : a.elements) {
+                      n += t.translation_times.size() + t.rotation_times.size() + t.scale_times.size();
+                      channels += !t.translation_times.empty() + !t.rotation_times.empty() + !t.scale_times.empty();
+                    }
+                    if (channels == 0) throw std::runtime_error("the case study's story exports no channel");
+                    *keys = std::to_string(a.elements.size()) + " of " + std::to_string(in->elements.size()) +
+                            " elements animated, " + std::to_string(a.steps + 1) + " samples each, " +
+                            std::to_string(n) + " keys in " + std::to_string(channels) + " channels";
+                  });
+                },
+                9,
+                [export_keys] { return *export_keys; }});
   registry.add({"trace replay (demo, core)",
                 "replay the demo trace's events through palm rejection and the editor, no drawing",
                 [] {
