@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "mesh/mesh_measure.hpp"
 #include "io/gltf_import.hpp"
+#include "io/gltf_animation_reader.hpp"
 #include "io/gltf_test_util.hpp"
 
 namespace bs {
@@ -382,6 +384,128 @@ TEST(GltfExport, UnreferencedGeometryIsCheckedButNotWritten) {
   EXPECT_EQ(j["materials"].size(), 1u);
   b.positions[0].x = std::numeric_limits<float>::quiet_NaN();
   EXPECT_FALSE(export_glb(dir / "u.glb", scene));
+}
+
+// A pivot node (no geometry) with the cube under it, and one channel of each kind.
+ExportScene animated_cube(const TriMesh& cube) {
+  ExportScene scene;
+  scene.meshes.push_back({"cube", &cube, {1, 1, 1, 1}, false});
+  ExportNode pivot;
+  pivot.name = "pivot";
+  pivot.kind = ExportGeometry::none;
+  pivot.translation = {10, 0, 0};
+  ExportNode child;
+  child.name = "cube mesh";
+  child.translation = {-10, 0, 0};
+  child.parent = 0;
+  scene.nodes = {pivot, child};
+  ExportAnimation a;
+  a.name = "story";
+  a.channels.push_back({0, ExportPath::translation, {0.0f, 0.5f, 1.0f}, {{10, 0, 0}, {20, 0, 0}, {20, 5, 0}}, {}});
+  a.channels.push_back({0, ExportPath::rotation, {0.0f, 1.0f}, {}, {glm::quat(2, 0, 0, 0), glm::angleAxis(1.0f, glm::vec3(0, 0, 1))}});
+  a.channels.push_back({1, ExportPath::scale, {0.0f, 0.5f, 1.0f}, {glm::vec3(1), glm::vec3(0), glm::vec3(1)}, {}});
+  scene.animations.push_back(a);
+  return scene;
+}
+
+TEST(GltfExport, NodeHierarchyAndAnimationsAreWritten) {
+  ScratchDir dir("anim");
+  const TriMesh cube = gltf_test::cube();
+  ASSERT_TRUE(export_glb(dir / "a.glb", animated_cube(cube)));
+  const json j = file_json(dir / "a.glb");
+  ASSERT_EQ(j["nodes"].size(), 2u);
+  EXPECT_FALSE(j["nodes"][0].contains("mesh"));
+  EXPECT_EQ(j["nodes"][0]["children"], json::array({1}));
+  EXPECT_EQ(j["scenes"][0]["nodes"], json::array({0}));
+  ASSERT_EQ(j["animations"].size(), 1u);
+  const json& a = j["animations"][0];
+  EXPECT_EQ(a["name"], "story");
+  ASSERT_EQ(a["channels"].size(), 3u);
+  EXPECT_EQ(a["channels"][0]["target"], json({{"node", 0}, {"path", "translation"}}));
+  EXPECT_EQ(a["channels"][2]["target"], json({{"node", 1}, {"path", "scale"}}));
+  for (const json& sampler : a["samplers"]) {
+    EXPECT_EQ(sampler.value("interpolation", "LINEAR"), "LINEAR");
+    const json& in = j["accessors"][sampler["input"].get<int>()];
+    EXPECT_EQ(in["type"], "SCALAR");
+    EXPECT_DOUBLE_EQ(in["min"][0].get<double>(), 0.0);
+    EXPECT_DOUBLE_EQ(in["max"][0].get<double>(), 1.0);
+    // Animation data is no vertex buffer.
+    EXPECT_FALSE(j["bufferViews"][in["bufferView"].get<int>()].contains("target"));
+    EXPECT_FALSE(j["bufferViews"][j["accessors"][sampler["output"].get<int>()]["bufferView"].get<int>()].contains("target"));
+  }
+  // The translation and the scale have the same times: stored once.
+  EXPECT_EQ(a["samplers"][0]["input"], a["samplers"][2]["input"]);
+  EXPECT_NE(a["samplers"][0]["input"], a["samplers"][1]["input"]);
+  // Values: translations in metres, rotations normalised (x, y, z, w).
+  gltf_test::AnimationReader r(gltf_test::unpack(gltf_test::read_bytes(dir / "a.glb")));
+  EXPECT_NEAR(r.translation(0, 0.75).x, 20e-6, 1e-12);
+  EXPECT_NEAR(r.translation(0, 0.75).y, 2.5e-6, 1e-12);
+  EXPECT_NEAR(r.rotation(0, 0.0).w, 1.0, 1e-7);
+  EXPECT_NEAR(r.scale(1, 0.25).x, 0.5, 1e-7);
+  // Static placements compose through the hierarchy: an importer that ignores the
+  // animation sees the cube where it was made.
+  auto asset = import_gltf(dir / "a.glb");
+  ASSERT_TRUE(asset) << asset.error().message();
+  ASSERT_EQ(asset->meshes.size(), 1u);
+  for (std::size_t v = 0; v < cube.positions.size(); ++v)
+    EXPECT_NEAR(glm::length(asset->meshes[0].mesh.positions[v] - cube.positions[v] * 1e-6f), 0.0f, 1e-11f);
+}
+
+TEST(GltfExport, AnimationMistakesAreRefusedWithTheChannelNamed) {
+  ScratchDir dir("anim_bad");
+  const TriMesh cube = gltf_test::cube();
+  struct Case {
+    const char* what;
+    std::function<void(ExportScene&)> spoil;
+    const char* message;
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<Case> cases = {
+      {"parent after", [](ExportScene& s) { s.nodes[0].parent = 1; }, "is not an earlier node"},
+      {"own parent", [](ExportScene& s) { s.nodes[1].parent = 1; }, "is not an earlier node"},
+      {"times back", [](ExportScene& s) { s.animations[0].channels[0].times = {0.0f, 0.7f, 0.7f}; }, "strictly increase"},
+      {"negative time", [](ExportScene& s) { s.animations[0].channels[0].times[0] = -0.1f; }, "finite time >= 0"},
+      {"nan time", [nan](ExportScene& s) { s.animations[0].channels[1].times[1] = nan; }, "finite time >= 0"},
+      {"count", [](ExportScene& s) { s.animations[0].channels[0].vectors.pop_back(); }, "2 values for 3 keys"},
+      {"no keys", [](ExportScene& s) { s.animations[0].channels[2] = {1, ExportPath::scale, {}, {}, {}}; }, "no keys"},
+      {"zero quaternion", [](ExportScene& s) { s.animations[0].channels[1].rotations[1] = glm::quat(0, 0, 0, 0); },
+       "not a valid quaternion"},
+      {"nan value", [nan](ExportScene& s) { s.animations[0].channels[2].vectors[1].y = nan; }, "non-finite value"},
+      {"overflow", [](ExportScene& s) { s.animations[0].channels[0].vectors[1].x = 3e38f; s.unit_to_metres = 1e10; },
+       "non-finite value"},
+      {"no node", [](ExportScene& s) { s.animations[0].channels[2].node = 7; }, "drives node 7, which does not exist"},
+      {"twice", [](ExportScene& s) { s.animations[0].channels[2].node = 0; s.animations[0].channels[2].path = ExportPath::translation; },
+       "already driven by channel 0"},
+  };
+  for (const Case& c : cases) {
+    ExportScene scene = animated_cube(cube);
+    c.spoil(scene);
+    const auto r = export_glb(dir / "x.glb", scene);
+    ASSERT_FALSE(r) << c.what;
+    EXPECT_NE(r.error().find(c.message), std::string::npos) << c.what << ": " << r.error();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+TEST(GltfExport, ChannelsOfNodesLeftOutAreLeftOutToo) {
+  ScratchDir dir("anim_empty");
+  const TriMesh empty;
+  // The cube is empty: its node goes, and so do the scale channel on it; the pivot and its
+  // channels stay.
+  ExportScene scene = animated_cube(empty);
+  ASSERT_TRUE(export_glb(dir / "a.glb", scene));
+  json j = file_json(dir / "a.glb");
+  ASSERT_EQ(j["nodes"].size(), 1u);
+  EXPECT_EQ(j["animations"][0]["channels"].size(), 2u);
+  // A geometry node with a child: the child goes with it; an animation with no channel
+  // left is not written.
+  scene.nodes = {{"empty", ExportGeometry::mesh, 0}, {"under it", ExportGeometry::none, 0}};
+  scene.nodes[1].parent = 0;
+  scene.animations[0].channels = {{1, ExportPath::translation, {0.0f, 1.0f}, {{0, 0, 0}, {1, 0, 0}}, {}}};
+  ASSERT_TRUE(export_glb(dir / "b.glb", scene));
+  j = file_json(dir / "b.glb");
+  EXPECT_FALSE(j.contains("nodes") && !j["nodes"].empty());
+  EXPECT_FALSE(j.contains("animations"));
 }
 
 }  // namespace
