@@ -16,7 +16,8 @@ enum class PointerPhase : std::uint8_t { down, move, up, cancel };
 // Buttons held during a contact (PointerEvent::buttons, a bit set). A mouse contact starts
 // at its first button press and ends when the last is released; its moves carry the
 // buttons held then. Pen: the tip is primary, the barrel buttons secondary and middle.
-// Touch: always primary.
+// Touch: always primary. A pen or mouse moving while it is not down (a hover) holds none:
+// 0. Traces store them from version 2 on (docs/trace-format.md).
 inline constexpr std::uint8_t kButtonPrimary = 1;    // left mouse button, pen tip, finger
 inline constexpr std::uint8_t kButtonSecondary = 2;  // right mouse button, pen's lower barrel button
 inline constexpr std::uint8_t kButtonMiddle = 4;     // middle mouse button, pen's upper barrel button

@@ -24,8 +24,24 @@ std::optional<PointerSource> source_from(std::size_t type_index) {
   }
 }
 
-InputEvent parse_pointer(const JsonCursor& obj, double t, PointerSource source, const TraceValidator& validator) {
-  obj.allow_only({"t", "type", "phase", "x", "y", "p", "id", "tilt", "eraser", "size"}, "unknown field for a pointer event");
+// Where a file first uses a field that version 1 does not have. The events are streamed
+// before the header is read (the members may come in any order), so each event is read
+// as version 2 and a version 1 file is refused afterwards, at the first such field.
+constexpr int kButtonsVersion = 2;  // the version that added buttons and modifiers
+
+struct NewerField {
+  std::string place;  // "events[3].buttons"
+  std::string name;   // "buttons"
+};
+
+struct EventReader {
+  TraceValidator validator;
+  std::optional<NewerField> first_v2_field;
+};
+
+InputEvent parse_pointer(const JsonCursor& obj, double t, PointerSource source, EventReader& reader) {
+  obj.allow_only({"t", "type", "phase", "x", "y", "p", "id", "tilt", "eraser", "size", "buttons", "modifiers"},
+                 "unknown field for a pointer event");
   PointerEvent e;
   e.time = t;
   e.source = source;
@@ -41,8 +57,18 @@ InputEvent parse_pointer(const JsonCursor& obj, double t, PointerSource source, 
     e.tilt = glm::vec2(float(tilt->at(std::size_t(0)).number_in(-90.0, 90.0)),
                        float(tilt->at(std::size_t(1)).number_in(-90.0, 90.0)));
   }
+  // Bit sets in one byte; which bits are known is the validator's rule (the recorder's too).
+  auto bits = [&](std::string_view key) -> std::optional<std::uint8_t> {
+    const auto field = obj.find(key);
+    if (!field) return std::nullopt;
+    if (!reader.first_v2_field) reader.first_v2_field = NewerField{field->place(), std::string(key)};
+    return std::uint8_t(field->integer(0, 255));
+  };
+  const std::optional<std::uint8_t> buttons = bits("buttons");
+  if (auto modifiers = bits("modifiers")) e.modifiers = *modifiers;
 
-  const bool down = validator.down_source(e.id).has_value();
+  const bool down = reader.validator.down_source(e.id).has_value();
+  bool hover = false;
   switch (phase.one_of({"down", "move", "hover", "up", "cancel"})) {
     case 0: e.phase = PointerPhase::down; break;
     case 1:
@@ -58,10 +84,12 @@ InputEvent parse_pointer(const JsonCursor& obj, double t, PointerSource source, 
       if (source == PointerSource::touch) phase.fail("a touch cannot hover");
       if (down) phase.fail("\"hover\" for id " + std::to_string(e.id) + ", which is down");
       e.phase = PointerPhase::move;
+      hover = true;
       break;
     case 3: e.phase = PointerPhase::up; break;
     default: e.phase = PointerPhase::cancel; break;
   }
+  e.buttons = buttons.value_or(pointer_buttons_implied(hover));
   return e;
 }
 
@@ -90,14 +118,16 @@ InputEvent parse_action(const JsonCursor& obj, double t, const ActionRegistry& a
   return a;
 }
 
-InputEvent parse_event(const JsonCursor& obj, TraceValidator& validator) {
+InputEvent parse_event(const JsonCursor& obj, EventReader& reader) {
   obj.object();
   const double t = obj.at("t").number();
   const JsonCursor type = obj.at("type");
   const std::size_t type_index = type.one_of({"pen", "touch", "mouse", "action"});
-  InputEvent e = type_index == 3 ? parse_action(obj, t, validator.actions()) : parse_pointer(obj, t, *source_from(type_index), validator);
-  // Sequence rules (times, phases) and canonical action values, shared with the recorder.
-  if (auto issue = validator.accept(e)) obj.fail_at(issue->field, issue->reason);
+  InputEvent e = type_index == 3 ? parse_action(obj, t, reader.validator.actions())
+                                 : parse_pointer(obj, t, *source_from(type_index), reader);
+  // Sequence rules (times, phases), buttons and canonical action values, shared with the
+  // recorder.
+  if (auto issue = reader.validator.accept(e)) obj.fail_at(issue->field, issue->reason);
   return e;
 }
 
@@ -107,10 +137,10 @@ void read_header(const JsonCursor& root, Trace& trace) {
   const JsonCursor version = root.at("version");
   const std::int64_t v =
       version.integer(std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max());
-  if (v != kTraceVersion)
-    version.fail("version " + std::to_string(v) + " is not supported (this build reads version " +
-                 std::to_string(kTraceVersion) + ")");
-  trace.version = kTraceVersion;
+  if (v < kOldestTraceVersion || v > kTraceVersion)
+    version.fail("version " + std::to_string(v) + " is not supported (this build reads versions " +
+                 std::to_string(kOldestTraceVersion) + " to " + std::to_string(kTraceVersion) + ")");
+  trace.version = int(v);
 
   const JsonCursor view = root.at("view");
   view.array(2, 2, "[width,height] in pixels");
@@ -132,16 +162,23 @@ std::expected<Trace, JsonError> parse_trace(std::string_view text, std::string_v
     return std::unexpected(JsonError{file, {},
                                      "the trace is " + std::to_string(text.size()) + " bytes, more than the " +
                                          std::to_string(kMaxTraceBytes >> 20) + " MiB limit"});
-  TraceValidator validator(actions);
+  EventReader reader{TraceValidator(actions), std::nullopt};
   std::vector<InputEvent> events;
   JsonStream stream{"events", kMaxTraceEvents, "events",
-                    [&](const JsonCursor& e) { events.push_back(parse_event(e, validator)); }};
+                    [&](const JsonCursor& e) { events.push_back(parse_event(e, reader)); }};
   auto parsed = parse_json_object(text, file, &stream);
   if (!parsed) return std::unexpected(std::move(parsed.error()));
   Trace trace;
   // The header before the events: a file of another version fails for that reason.
   if (auto header = run_json_checks(file, [&] { read_header(JsonCursor(parsed->root), trace); }); !header)
     return std::unexpected(std::move(header.error()));
+  // Before any problem of a later event: the events stop being read at the first refused
+  // one, so a newer field recorded at all came no later than it.
+  if (trace.version < kButtonsVersion && reader.first_v2_field)
+    return std::unexpected(JsonError{file, reader.first_v2_field->place,
+                                     "not in version " + std::to_string(trace.version) + " (" +
+                                         reader.first_v2_field->name + " came with version " +
+                                         std::to_string(kButtonsVersion) + ")"});
   if (parsed->element_error) return std::unexpected(std::move(*parsed->element_error));
   trace.events = std::move(events);
   return trace;
@@ -161,8 +198,9 @@ std::string serialize_event(const InputEvent& event, const ActionRegistry& actio
   if (const auto* p = std::get_if<PointerEvent>(&event)) {
     out += ",\"type\":\"";
     out += to_string(p->source);
+    const bool is_hover = hover && p->phase == PointerPhase::move;
     out += "\",\"phase\":\"";
-    out += hover && p->phase == PointerPhase::move ? "hover" : to_string(p->phase);
+    out += is_hover ? "hover" : to_string(p->phase);
     out += "\",\"x\":" + format_float(p->pos.x) + ",\"y\":" + format_float(p->pos.y);
     if (p->pressure != 1.0f) out += ",\"p\":" + format_float(p->pressure);
     if (p->id != 0) out += ",\"id\":" + std::to_string(p->id);
@@ -170,6 +208,8 @@ std::string serialize_event(const InputEvent& event, const ActionRegistry& actio
       out += ",\"tilt\":[" + format_float(p->tilt.x) + "," + format_float(p->tilt.y) + "]";
     if (p->eraser) out += ",\"eraser\":true";
     if (p->size != 0.0f) out += ",\"size\":" + format_float(p->size);
+    if (p->buttons != pointer_buttons_implied(is_hover)) out += ",\"buttons\":" + std::to_string(p->buttons);
+    if (p->modifiers != 0) out += ",\"modifiers\":" + std::to_string(p->modifiers);
   } else {
     const auto& a = std::get<ActionEvent>(event);
     out += ",\"type\":\"action\",\"name\":" + json_string(a.name);

@@ -58,6 +58,12 @@ bool TraceRecorder::record(InputEvent event) {
     }
     hover = p->phase == PointerPhase::move && p->source != PointerSource::touch &&
             !m_validator.down_source(p->id);
+    // Buttons and modifiers as the core reads them: unknown bits mean nothing to it, nor
+    // do a hover's buttons or a finger's (fingers navigate through gestures).
+    p->buttons &= kAllButtons;
+    p->modifiers &= kAllModifiers;
+    if (hover) p->buttons = 0;
+    if (p->source == PointerSource::touch) p->buttons = kButtonPrimary;
   } else {
     auto& a = std::get<ActionEvent>(event);
     if (!std::isfinite(a.time)) {

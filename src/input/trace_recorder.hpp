@@ -7,10 +7,12 @@
 // The caller stamps each event with its simulation time before recording (the time the
 // core will act on it; see docs/trace-format.md, "Recording and replay"). Events are
 // sanitised the way the core would see them (positions, pressure, size and tilt clamped
-// into range, tilt and eraser cleared on non-pens, a time earlier than the previous one
-// raised to it) and then checked by TraceValidator; what still fails (NaN, an "up" for a
-// contact that never went down, an unknown action) is dropped with a warning, so the text
-// always parses. Each event is serialised once, when recorded. Recording stops (with one
+// into range, tilt and eraser cleared on non-pens, unknown button and modifier bits
+// cleared, a hover's buttons cleared and a finger's set to the primary, a time earlier
+// than the previous one raised to it) and then checked by TraceValidator; what still
+// fails (NaN, an "up" for a contact that never went down, a contact down with no button,
+// an unknown action) is dropped with a warning, so the text always parses. It writes
+// the current format version (kTraceVersion). Each event is serialised once, when recorded. Recording stops (with one
 // warning) at kMaxTraceEvents events or near kMaxTraceBytes of text.
 #include <cstddef>
 #include <cstdint>

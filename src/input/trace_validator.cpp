@@ -29,6 +29,22 @@ std::optional<std::string> check_tilt(double degrees) {
   return std::nullopt;
 }
 
+// The buttons a pointer may hold (pointer_event.hpp), as every input backend sets them:
+// only the known bits; a finger only the primary; a hover none (a press starts a contact,
+// its "down"); a contact at least one from its down to its up or cancel.
+std::optional<std::string> check_buttons(const PointerEvent& e, bool hover) {
+  const std::string b = std::to_string(e.buttons);
+  if (e.buttons & ~kAllButtons)
+    return b + " has a bit that is not a button (1 primary, 2 secondary, 4 middle)";
+  if (e.source == PointerSource::touch && e.buttons != kButtonPrimary)
+    return b + ", but a touch holds only the primary button (1)";
+  if (hover && e.buttons != 0) return b + ", but a hover holds no button (pressing one starts a contact: \"down\")";
+  if (!hover && e.buttons == 0)
+    return "0, but a contact holds at least one button from its \"down\" to its \"up\" or \"cancel\" "
+           "(which carry those it held)";
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<TraceIssue> TraceValidator::check_pointer(const PointerEvent& e) const {
@@ -43,6 +59,10 @@ std::optional<TraceIssue> TraceValidator::check_pointer(const PointerEvent& e) c
     if (auto r = check_tilt(e.tilt.x)) return TraceIssue{"tilt[0]", *r};
     if (auto r = check_tilt(e.tilt.y)) return TraceIssue{"tilt[1]", *r};
   }
+
+  if (e.modifiers & ~kAllModifiers)
+    return TraceIssue{"modifiers", std::to_string(e.modifiers) +
+                                       " has a bit that is not a modifier (1 Shift, 2 Ctrl, 4 Alt)"};
 
   const auto it = m_down.find(e.id);
   const bool is_down = it != m_down.end();
@@ -68,6 +88,8 @@ std::optional<TraceIssue> TraceValidator::check_pointer(const PointerEvent& e) c
                                        ", which is not down"};
       break;
   }
+  // After the phase rules: a hover is a move of a contact that is not down.
+  if (auto r = check_buttons(e, e.phase == PointerPhase::move && !is_down)) return TraceIssue{"buttons", *r};
   return std::nullopt;
 }
 

@@ -3,8 +3,10 @@
 // it: times finite, >= 0 and non-decreasing; positions, pressure and size in [0,1]; tilt
 // in [-90,90] degrees; eraser and tilt only on pens; a pointer goes down before it moves
 // (except pen and mouse hover moves), up or cancel; an id is down at most once at a time
-// (whatever its source, so consumers may key contacts by id alone); action names
-// registered and their values valid (actions.hpp).
+// (whatever its source, so consumers may key contacts by id alone); buttons and modifiers
+// only the known bits, a finger holding only the primary button, a hover no button and a
+// contact at least one (pointer_event.hpp); action names registered and their values
+// valid (actions.hpp).
 //
 // parse_trace checks each parsed event with it; TraceRecorder checks each live event so
 // that what it saves always loads again.

@@ -63,6 +63,44 @@ TEST(TraceRecorder, SanitisesAndDropsWhatWouldNotLoad) {
   EXPECT_TRUE(parse_trace(rec.text(), "s.json", builtin_actions()));
 }
 
+// A right drag with Shift held, and a hover: what the live SDL path sends. The recording
+// is version 2 and gives back the buttons and modifiers; what the core would read the
+// same way is sanitised, a contact down with no button is dropped.
+TEST(TraceRecorder, KeepsButtonsAndModifiers) {
+  TraceRecorder rec({1280, 800}, 4, builtin_actions());
+  auto mouse = [](PointerPhase phase, double t, float x, std::uint8_t buttons, std::uint8_t mods) {
+    PointerEvent e = pointer(PointerSource::mouse, phase, t, {x, 0.5f});
+    e.buttons = buttons;
+    e.modifiers = mods;
+    return e;
+  };
+  EXPECT_TRUE(rec.record(mouse(PointerPhase::move, 0.0, 0.1f, kButtonPrimary, 0)));  // hover: buttons cleared
+  EXPECT_TRUE(rec.record(mouse(PointerPhase::down, 0.1, 0.2f, kButtonSecondary | 0x80, kModShift | 0x40)));
+  EXPECT_TRUE(rec.record(mouse(PointerPhase::move, 0.2, 0.3f, kButtonSecondary | kButtonMiddle, kModShift)));
+  EXPECT_TRUE(rec.record(mouse(PointerPhase::up, 0.3, 0.4f, kButtonSecondary | kButtonMiddle, 0)));
+  PointerEvent finger = pointer(PointerSource::touch, PointerPhase::down, 0.4, {0.5f, 0.5f}, 1 << 20);
+  finger.buttons = kButtonSecondary;
+  finger.modifiers = kModCtrl;
+  EXPECT_TRUE(rec.record(finger));
+  EXPECT_FALSE(rec.record(mouse(PointerPhase::down, 0.5, 0.5f, 0, 0)));
+  EXPECT_EQ(rec.dropped(), 1u);
+  EXPECT_TRUE(rec.text().starts_with("{\"version\":2,")) << rec.text();
+
+  auto back = parse_trace(rec.text(), "buttons.json", builtin_actions());
+  ASSERT_TRUE(back) << back.error().message() << "\n" << rec.text();
+  ASSERT_EQ(back->events.size(), 5u);
+  const std::uint8_t buttons[] = {0, kButtonSecondary, kButtonSecondary | kButtonMiddle,
+                                  kButtonSecondary | kButtonMiddle, kButtonPrimary};
+  const std::uint8_t mods[] = {0, kModShift, kModShift, 0, kModCtrl};
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto& p = std::get<PointerEvent>(back->events[i]);
+    EXPECT_EQ(p.buttons, buttons[i]) << i;
+    EXPECT_EQ(p.modifiers, mods[i]) << i;
+    EXPECT_EQ(std::get<PointerEvent>(rec.trace().events[i]).buttons, buttons[i]) << i;
+  }
+  EXPECT_EQ(serialize_trace(*back, builtin_actions()), rec.text());
+}
+
 TEST(TraceRecorder, AnEmptyRecordingIsAValidTrace) {
   TraceRecorder rec({640, 480}, 5, builtin_actions());
   EXPECT_EQ(rec.text(), serialize_trace(rec.trace(), builtin_actions()));

@@ -55,7 +55,8 @@ bool same(const InputEvent& a, const InputEvent& b) {
            std::memcmp(&p->pressure, &q.pressure, sizeof(float)) == 0 &&
            std::memcmp(&p->time, &q.time, sizeof(double)) == 0 &&
            std::memcmp(&p->tilt, &q.tilt, sizeof p->tilt) == 0 && p->eraser == q.eraser &&
-           std::memcmp(&p->size, &q.size, sizeof(float)) == 0;
+           std::memcmp(&p->size, &q.size, sizeof(float)) == 0 && p->buttons == q.buttons &&
+           p->modifiers == q.modifiers;
   }
   const auto& x = std::get<ActionEvent>(a);
   const auto& y = std::get<ActionEvent>(b);
@@ -127,6 +128,142 @@ TEST(Trace, ParsesEveryField) {
   EXPECT_EQ(std::get<ActionEvent>(t->events[20]).value, "/tmp/sc\xc3\xa8ne.gltf");
 }
 
+const PointerEvent& pointer_at(const Trace& t, std::size_t i) { return std::get<PointerEvent>(t.events.at(i)); }
+
+TEST(Trace, ParsesButtonsAndModifiers) {
+  auto t = parse_fixture("good_buttons.json");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->version, 2);
+  ASSERT_EQ(t->events.size(), 14u);
+  // Written or implied: a hover holds nothing, a contact the primary unless it says.
+  const std::uint8_t buttons[] = {0, 0, 2, 2, 3, 1, 1, 0, 4, 4, 2, 2, 1, 1};
+  const std::uint8_t modifiers[] = {0, 0, 0, 0, 0, 0, 0, kModShift, kModShift, kModShift | kModCtrl, 0, kAllModifiers,
+                                    kModCtrl, kModAlt};
+  for (std::size_t i = 1; i < t->events.size(); ++i) {
+    EXPECT_EQ(pointer_at(*t, i).buttons, buttons[i]) << "event " << i;
+    EXPECT_EQ(pointer_at(*t, i).modifiers, modifiers[i]) << "event " << i;
+  }
+  EXPECT_EQ(pointer_at(*t, 9).phase, PointerPhase::cancel);
+  EXPECT_EQ(pointer_at(*t, 10).source, PointerSource::pen);
+}
+
+// A version 1 file means what it meant: the primary button while a contact is down, none
+// while a pen or mouse hovers, no modifiers. It stays version 1 when written again.
+TEST(Trace, Version1EventsGetTheButtonsTheyMeant) {
+  auto t = parse_fixture("good_all_fields.json");
+  ASSERT_TRUE(t) << t.error().message();
+  EXPECT_EQ(t->version, 1);
+  std::size_t hovers = 0, pressed = 0;
+  std::set<std::int32_t> down;
+  for (const InputEvent& e : t->events) {
+    const auto* p = std::get_if<PointerEvent>(&e);
+    if (!p) continue;
+    const bool hover = p->phase == PointerPhase::move && !down.count(p->id);
+    if (p->phase == PointerPhase::down) down.insert(p->id);
+    if (p->phase == PointerPhase::up || p->phase == PointerPhase::cancel) down.erase(p->id);
+    EXPECT_EQ(p->buttons, hover ? 0 : kButtonPrimary);
+    EXPECT_EQ(p->modifiers, 0);
+    (hover ? hovers : pressed) += 1;
+  }
+  EXPECT_EQ(hovers, 2u);  // a pen's and a mouse's
+  EXPECT_EQ(pressed, 10u);
+  const std::string text = serialize_trace(*t, builtin_actions());
+  EXPECT_TRUE(text.starts_with("{\"version\":1,")) << text;
+  EXPECT_EQ(text.find("buttons"), std::string::npos);
+  auto back = parse_trace(text, "v1.json", builtin_actions());
+  ASSERT_TRUE(back) << back.error().message();
+  expect_same(*t, *back);
+}
+
+TEST(Trace, RefusesBadButtonsAndModifiers) {
+  auto v2 = [](std::string_view events) {
+    return std::string(R"({"version":2,"view":[1280,800],"events":[)") + std::string(events) + "]}";
+  };
+  const std::string down = R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":2},)";
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":9})")),
+            "t.json: events[0].buttons: 9 has a bit that is not a button (1 primary, 2 secondary, 4 middle)");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"modifiers":8})")),
+            "t.json: events[0].modifiers: 8 has a bit that is not a modifier (1 Shift, 2 Ctrl, 4 Alt)");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":256})")),
+            "t.json: events[0].buttons: 256 is outside [0,255]");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":-1})")),
+            "t.json: events[0].buttons: -1 is outside [0,255]");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":1.5})")),
+            "t.json: events[0].buttons: expected an integer, got number 1.5");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"modifiers":"shift"})")),
+            "t.json: events[0].modifiers: expected an integer, got string \"shift\"");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":0})")),
+            "t.json: events[0].buttons: 0, but a contact holds at least one button from its \"down\" to its "
+            "\"up\" or \"cancel\" (which carry those it held)");
+  EXPECT_EQ(refusal(v2(down + R"({"t":0.1,"type":"mouse","phase":"up","x":0.5,"y":0.5,"buttons":0})")),
+            "t.json: events[1].buttons: 0, but a contact holds at least one button from its \"down\" to its "
+            "\"up\" or \"cancel\" (which carry those it held)");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"pen","phase":"hover","x":0.5,"y":0.5,"buttons":2})")),
+            "t.json: events[0].buttons: 2, but a hover holds no button (pressing one starts a contact: \"down\")");
+  EXPECT_EQ(refusal(v2(R"({"t":0,"type":"touch","phase":"down","x":0.5,"y":0.5,"buttons":2})")),
+            "t.json: events[0].buttons: 2, but a touch holds only the primary button (1)");
+  // Version 1 has neither field, wherever the header is and whatever follows.
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"mouse","phase":"hover","x":0.5,"y":0.5,"modifiers":1})")),
+            "t.json: events[0].modifiers: not in version 1 (modifiers came with version 2)");
+  EXPECT_EQ(refusal(R"({"events":[{"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":2},)"
+                    R"({"t":-1,"type":"mouse","phase":"up","x":0.5,"y":0.5}],"view":[9,9],"version":1})"),
+            "t.json: events[0].buttons: not in version 1 (buttons came with version 2)");
+  // ... but an earlier problem comes first.
+  EXPECT_EQ(refusal(with_events(R"({"t":0,"type":"mouse","phase":"down","x":2,"y":0.5},)"
+                                R"({"t":0,"type":"mouse","phase":"down","x":0.5,"y":0.5,"buttons":2})")),
+            "t.json: events[0].x: 2 is outside [0,1]");
+}
+
+// What the writer leaves out is what the reader implies; everything else is written, and
+// any mix of buttons and modifiers comes back bit for bit.
+TEST(Trace, ButtonsAndModifiersRoundTrip) {
+  Trace trace;
+  PointerEvent e;
+  e.source = PointerSource::mouse;
+  e.pos = {0.5f, 0.5f};
+  e.phase = PointerPhase::move;
+  e.buttons = 0;
+  trace.events.push_back(e);  // a hover: no buttons field
+  e.phase = PointerPhase::down;
+  e.buttons = kButtonSecondary;
+  e.modifiers = kModShift;
+  trace.events.push_back(e);
+  e.phase = PointerPhase::up;
+  e.buttons = kButtonPrimary;  // implied: no buttons field
+  e.modifiers = 0;
+  trace.events.push_back(e);
+  EXPECT_EQ(serialize_trace(trace, builtin_actions()),
+            "{\"version\":2,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
+            "{\"t\":0,\"type\":\"mouse\",\"phase\":\"hover\",\"x\":0.5,\"y\":0.5},\n"
+            "{\"t\":0,\"type\":\"mouse\",\"phase\":\"down\",\"x\":0.5,\"y\":0.5,\"buttons\":2,\"modifiers\":1},\n"
+            "{\"t\":0,\"type\":\"mouse\",\"phase\":\"up\",\"x\":0.5,\"y\":0.5}\n]}\n");
+
+  Rng rng(77);
+  Trace random;
+  double t = 0.0;
+  for (int contact = 0; contact < 300; ++contact) {
+    PointerEvent p;
+    p.source = contact % 3 == 0 ? PointerSource::pen : PointerSource::mouse;
+    p.id = contact % 5;
+    const int moves = int(rng.uniform(0.0, 4.0));
+    for (int k = -1; k <= moves + 1; ++k) {
+      // A hover first, then down, moves with buttons changing, up.
+      p.phase = k < 0 ? PointerPhase::move : k == 0 ? PointerPhase::down : k <= moves ? PointerPhase::move
+                                                                                  : PointerPhase::up;
+      p.buttons = k < 0 ? 0 : std::uint8_t(1 + rng.uniform(0.0, 7.0));  // 1..7
+      p.modifiers = std::uint8_t(rng.uniform(0.0, 8.0));              // 0..7
+      p.pos = glm::vec2(float(rng.uniform()), float(rng.uniform()));
+      p.time = t += 0.01;
+      random.events.push_back(p);
+    }
+  }
+  const std::string text = serialize_trace(random, builtin_actions());
+  auto back = parse_trace(text, "random.json", builtin_actions());
+  ASSERT_TRUE(back) << back.error().message();
+  expect_same(random, *back);
+  EXPECT_EQ(serialize_trace(*back, builtin_actions()), text);
+}
+
 // The example in docs/trace-format.md must stay a valid trace.
 TEST(Trace, DocumentationExampleParses) {
   const std::string doc = read_text(fs::path(BIOSKETCH_DOCS) / "trace-format.md");
@@ -137,7 +274,7 @@ TEST(Trace, DocumentationExampleParses) {
   auto t = parse_trace(std::string_view(doc).substr(start + 8, end - start - 8), "trace-format.md", builtin_actions());
   ASSERT_TRUE(t) << t.error().message();
   EXPECT_EQ(t->seed, 42u);
-  EXPECT_EQ(t->events.size(), 10u);
+  EXPECT_EQ(t->events.size(), 15u);
 }
 
 TEST(Trace, SeedIsOptional) {
@@ -154,7 +291,12 @@ TEST(Trace, BadFixturesGiveTheirMessages) {
        "bad_malformed.json: malformed JSON at line 3, column 1 (byte 95): syntax error while "
        "parsing array - unexpected '{'; expected ']'"},
       {"bad_version.json",
-       "bad_version.json: version: version 2 is not supported (this build reads version 1)"},
+       "bad_version.json: version: version 3 is not supported (this build reads versions 1 to 2)"},
+      {"bad_buttons_in_version_1.json",
+       "bad_buttons_in_version_1.json: events[2].buttons: not in version 1 (buttons came with version 2)"},
+      {"bad_button_bits.json",
+       "bad_button_bits.json: events[0].buttons: 8 has a bit that is not a button (1 primary, 2 secondary, "
+       "4 middle)"},
       {"bad_nan.json", "bad_nan.json: events[0].x: expected a number, got string \"NaN\""},
       {"bad_huge_number.json",
        "bad_huge_number.json: events[1].p: the number 1e999 is too large for a double"},
@@ -240,7 +382,9 @@ TEST(Trace, RefusesTopLevelProblems) {
             "t.json: version: appears twice");
   // The version is reported before event problems: a newer file fails for the right reason.
   EXPECT_EQ(refusal(R"({"events":[{"t":0,"type":"hologram"}],"version":3,"view":[1,1]})"),
-            "t.json: version: version 3 is not supported (this build reads version 1)");
+            "t.json: version: version 3 is not supported (this build reads versions 1 to 2)");
+  EXPECT_EQ(refusal(R"({"version":0,"view":[1,1],"events":[]})"),
+            "t.json: version: version 0 is not supported (this build reads versions 1 to 2)");
 }
 
 TEST(Trace, RefusesBadEvents) {
@@ -403,12 +547,22 @@ TEST(Trace, SerializedHoverAndDefaults) {
   hover.source = PointerSource::mouse;
   hover.phase = PointerPhase::move;
   hover.pos = {0.5f, 0.25f};
+  hover.buttons = 0;  // as every backend sends a hover
   trace.events.push_back(hover);
   const std::string text = serialize_trace(trace, builtin_actions());
   EXPECT_EQ(text,
-            "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
+            "{\"version\":2,\"view\":[1280,800],\"seed\":0,\"events\":[\n"
             "{\"t\":0,\"type\":\"mouse\",\"phase\":\"hover\",\"x\":0.5,\"y\":0.25}\n]}\n");
-  EXPECT_EQ(serialize_trace(Trace{}, builtin_actions()), "{\"version\":1,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
+  EXPECT_EQ(serialize_trace(Trace{}, builtin_actions()), "{\"version\":2,\"view\":[1280,800],\"seed\":0,\"events\":[]}\n");
+  // Written as given: a hover holding a button is written so, and refused when read.
+  trace.events[0] = [&] {
+    PointerEvent p = hover;
+    p.buttons = kButtonPrimary;
+    return p;
+  }();
+  const std::string odd = serialize_trace(trace, builtin_actions());
+  EXPECT_NE(odd.find("\"phase\":\"hover\",\"x\":0.5,\"y\":0.25,\"buttons\":1}"), std::string::npos) << odd;
+  EXPECT_FALSE(parse_trace(odd, "odd.json", builtin_actions()));
 }
 
 }  // namespace
