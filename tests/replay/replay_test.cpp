@@ -217,6 +217,25 @@ TEST(Replay, RecordingAReplayReproducesIt) {
   EXPECT_TRUE(must_load(a).pixels == must_load(b).pixels);
 }
 
+// The recording of a mouse session keeps its buttons and modifiers (trace version 2): the
+// recorded right and middle drags replay as navigation again, not as ink.
+TEST(Replay, RecordingAMouseSessionKeepsItsButtons) {
+  const fs::path trace = fs::path(BIOSKETCH_REPLAY_DIR) / "traces" / "mouse_navigation.json";
+  const auto rec = out_path("recorded_mouse.json");
+  const auto a = out_path("rec_mouse_a.png"), b = out_path("rec_mouse_b.png");
+  ASSERT_EQ(replay(trace, a, "--record " + shell_quote(rec.string())).exit_status, 0);
+  std::ifstream in(rec);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_TRUE(text.str().starts_with("{\"version\":2,")) << text.str().substr(0, 80);
+  EXPECT_NE(text.str().find("\"buttons\":2"), std::string::npos);
+  EXPECT_NE(text.str().find("\"buttons\":4"), std::string::npos);
+  EXPECT_NE(text.str().find("\"modifiers\":1"), std::string::npos);
+  const auto r = replay(rec, b);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_TRUE(must_load(a).pixels == must_load(b).pixels);
+}
+
 TEST(Bench, JsonListsItsSteps) {
   const auto r = run_process(shell_quote(BIOSKETCH_APP) + " bench --json --runs 1 2>/dev/null");
   ASSERT_EQ(r.exit_status, 0) << r.output;
