@@ -12,8 +12,9 @@
 // than the previous one raised to it) and then checked by TraceValidator; what still
 // fails (NaN, an "up" for a contact that never went down, a contact down with no button,
 // an unknown action) is dropped with a warning, so the text always parses. It writes
-// the current format version (kTraceVersion). Each event is serialised once, when recorded. Recording stops (with one
-// warning) at kMaxTraceEvents events or near kMaxTraceBytes of text.
+// the current format version (kTraceVersion). Each event is serialised once, when
+// recorded. Recording stops (with one warning) at kMaxTraceEvents events or near
+// kMaxTraceBytes of text.
 #include <cstddef>
 #include <cstdint>
 #include <string>
