@@ -487,7 +487,10 @@ bool Editor::remove_event(const ActionValue& v) {
     log::warn("timeline.remove_event: no event " + v.text);
     return false;
   }
+  // The arrows attached to it go with it (docs/actions.md): none is left naming an event
+  // that does not exist (the scene file refuses such a reference).
   return change([&](Document& d) {
+    std::erase_if(d.trajectories, [&](const Trajectory& t) { return t.event && double(t.event) == v.number; });
     std::erase_if(d.events, [&](const StoryEvent& e) { return double(e.id) == v.number; });
   });
 }

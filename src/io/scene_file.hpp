@@ -1,9 +1,11 @@
 #pragma once
 // The scene file: the document (model/document.hpp) saved as JSON and read back. Only user
-// input is written (ink, painted regions, imported asset paths, fibre exemplars, container
-// fills, id counters); meshes, synthesized strokes and clones are derived and rebuilt
-// after loading. The format, its limits and its error messages are documented in
-// docs/scene-format.md.
+// input is written - every collection of kDocumentCollections (ink, painted regions,
+// imported asset paths, fibre exemplars, container fills, and the story: trajectories,
+// random motions, events with their recorded states) and the id counters; meshes,
+// synthesized strokes and clones are derived and rebuilt after loading. Each element
+// type's file form is in io/scene_items.hpp. The format, its limits and its error
+// messages are documented in docs/scene-format.md.
 //
 // Guarantees:
 // - load_document(save_document(doc)) == doc member by member: floats are written in
@@ -15,7 +17,11 @@
 //   "file: place: reason" (place like shapes[2].parts[0].region.stamps[17].radius; the
 //   values are checked through core/json_reader.hpp's cursor), and
 //   a hostile file is refused by the caps below while it is read, before its arrays are
-//   held in memory (the reader streams; only one small item is ever a JSON tree).
+//   held in memory (the reader streams, io/scene_stream.hpp; only one small item is ever a
+//   JSON tree). The document is only returned once the whole file has passed, so a
+//   refused file changes nothing.
+// - files of every version from kSceneFormatOldestVersion load: a collection a version did
+//   not have yet (the story, before version 2) loads empty.
 #include <cstddef>
 #include <cstdint>
 #include <expected>
@@ -28,19 +34,26 @@
 namespace bs {
 
 inline constexpr std::string_view kSceneFormatName = "bio-sketch-scene";
-inline constexpr int kSceneFormatVersion = 1;
+inline constexpr int kSceneFormatVersion = 2;        // written; 2 added the story
+inline constexpr int kSceneFormatOldestVersion = 1;  // the oldest still read
 // Refused before reading (a 256 MiB scene is ~4 million brush stamps: far past any sketch).
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t(256) << 20;
-// Ink samples + brush stamps + exemplar points + fill elements + strokes, shapes, parts,
-// fibre fields and fills, all together.
+// Elements of the file's arrays at any depth, all together: strokes and their samples,
+// shapes, parts and stamps, fibre fields, exemplar strokes and points, fills and their
+// elements, trajectories and their samples, motions, events and their recorded states.
 inline constexpr std::size_t kMaxSceneItems = 5'000'000;
 // JSON values inside one item outside its streamed arrays (a stamp has 4, a shape ~20);
 // more means the file is not a scene, and refusing keeps one item's tree small.
 inline constexpr std::size_t kMaxSceneValuesPerItem = 1024;
 // Longest asset path accepted (PATH_MAX on Linux).
 inline constexpr std::size_t kMaxSceneAssetPathBytes = 4096;
+// Longest event label accepted.
+inline constexpr std::size_t kMaxSceneLabelBytes = 4096;
 // |length - 1| and |x_axis . y_axis| allowed for a plane's axes.
 inline constexpr float kScenePlaneAxisTolerance = 1e-3f;
+// |length - 1| allowed for a rotation quaternion (refused beyond, never renormalised:
+// that would change the bits the file holds).
+inline constexpr float kSceneRotationTolerance = 1e-3f;
 
 std::expected<void, std::string> save_document(const std::filesystem::path& path, const Document& doc);
 std::expected<Document, std::string> load_document(const std::filesystem::path& path);

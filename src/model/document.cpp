@@ -58,10 +58,11 @@ bool stamp_revisions(Document& after, const Document& before, std::uint64_t& cou
   for_each_collection_pair(after, before, [&](std::string_view, auto& now, const auto& old) {
     changed = stamp_collection(now, old, counter) || changed;
   });
-  if (after.next_shape_id != before.next_shape_id || after.next_fibre_id != before.next_fibre_id ||
-      after.next_fill_id != before.next_fill_id || after.next_trajectory_id != before.next_trajectory_id ||
-      after.next_motion_id != before.next_motion_id || after.next_event_id != before.next_event_id)
-    changed = true;
+  // The id counters too: a counter that moved is a change even if no element did.
+  std::vector<std::uint32_t> counters_after, counters_before;
+  for_each_id_counter(after, [&](std::string_view, std::uint32_t n) { counters_after.push_back(n); });
+  for_each_id_counter(before, [&](std::string_view, std::uint32_t n) { counters_before.push_back(n); });
+  if (counters_after != counters_before) changed = true;
   after.revision = changed ? ++counter : before.revision;
   return changed;
 }

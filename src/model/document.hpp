@@ -2,9 +2,10 @@
 // The document: what the person made. It holds user input (strokes, regions, exemplars,
 // taps, parameters); derived geometry is rebuilt from it.
 //
-// Element collections are listed once, in for_each_collection: the scene file, edit.clear,
-// loading and revision tracking all visit the document through it, so a new element kind
-// is one member and one line there (plus its own file form in io/scene_file.cpp).
+// Element collections are listed once, in kDocumentCollections: the scene file, edit.clear,
+// loading and revision tracking all visit the document through it (for_each_collection,
+// for_each_id_counter), so a new element kind is one member (and its id counter) and one
+// line there, plus its own file form in io/scene_items*.cpp.
 //
 // Revisions. Derived data is cached by (id, revision), so revisions must change whenever
 // an element's input does, and never be reused for other content. Nobody bumps them by
@@ -13,6 +14,7 @@
 // number from a counter that only grows, and the document a fresh `revision` if anything
 // at all changed (ink included, which has no ids). Undo restores a whole earlier document,
 // revisions and all: those revisions still name exactly the content they were stamped on.
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <tuple>
@@ -46,28 +48,67 @@ struct Document {
 
   bool empty() const;  // no element in any collection
   void clear();        // every collection emptied (ids keep counting, revision untouched)
+  bool operator==(const Document&) const = default;  // every member, revisions included
 };
 
-// The element collections, listed once: (name in the scene file, member), in file order.
-inline constexpr auto kDocumentCollections =
-    std::make_tuple(std::pair{std::string_view("ink"), &Document::ink},
-                    std::pair{std::string_view("shapes"), &Document::shapes},
-                    std::pair{std::string_view("fibres"), &Document::fibres},
-                    std::pair{std::string_view("fills"), &Document::fills},
-                    std::pair{std::string_view("trajectories"), &Document::trajectories},
-                    std::pair{std::string_view("motions"), &Document::motions},
-                    std::pair{std::string_view("events"), &Document::events});
+// One element collection: its name in the scene file and its member; for elements with
+// ids, the counter that hands out the next id and that counter's name in the file.
+template <class Member, class Counter>
+struct DocumentCollection {
+  std::string_view name;
+  Member member;
+  std::string_view counter_name;  // empty: no ids (ink)
+  Counter counter;                // std::uint32_t Document::*, or nullptr (no ids)
+};
+template <class Member>
+constexpr auto document_collection(std::string_view name, Member member) {
+  return DocumentCollection<Member, std::nullptr_t>{name, member, {}, nullptr};
+}
+template <class Member>
+constexpr auto document_collection(std::string_view name, Member member, std::string_view counter_name,
+                                   std::uint32_t Document::*counter) {
+  return DocumentCollection<Member, std::uint32_t Document::*>{name, member, counter_name, counter};
+}
+template <class C>
+inline constexpr bool kHasIdCounter = !std::is_null_pointer_v<decltype(C::counter)>;
+
+// The element collections, listed once, in file order.
+inline constexpr auto kDocumentCollections = std::make_tuple(
+    document_collection("ink", &Document::ink),
+    document_collection("shapes", &Document::shapes, "next_shape_id", &Document::next_shape_id),
+    document_collection("fibres", &Document::fibres, "next_fibre_id", &Document::next_fibre_id),
+    document_collection("fills", &Document::fills, "next_fill_id", &Document::next_fill_id),
+    document_collection("trajectories", &Document::trajectories, "next_trajectory_id", &Document::next_trajectory_id),
+    document_collection("motions", &Document::motions, "next_motion_id", &Document::next_motion_id),
+    document_collection("events", &Document::events, "next_event_id", &Document::next_event_id));
+
+// The element type of collection entry C (Stroke, Shape, ...).
+template <class C>
+using CollectionElement = typename std::remove_cvref_t<decltype(std::declval<Document&>().*(C::member))>::value_type;
 
 // visit(name, collection) for every element collection of `doc`, in file order.
 template <class Doc, class Visit>
   requires std::is_same_v<std::remove_const_t<Doc>, Document>
 void for_each_collection(Doc& doc, Visit&& visit) {
-  std::apply([&](const auto&... c) { (visit(c.first, doc.*(c.second)), ...); }, kDocumentCollections);
+  std::apply([&](const auto&... c) { (visit(c.name, doc.*(c.member)), ...); }, kDocumentCollections);
 }
 // visit(name, collection of a, same collection of b) for every element collection.
 template <class Visit>
 void for_each_collection_pair(Document& a, const Document& b, Visit&& visit) {
-  std::apply([&](const auto&... c) { (visit(c.first, a.*(c.second), b.*(c.second)), ...); }, kDocumentCollections);
+  std::apply([&](const auto&... c) { (visit(c.name, a.*(c.member), b.*(c.member)), ...); }, kDocumentCollections);
+}
+// visit(counter name, counter) for the id counter of every collection whose elements have ids.
+template <class Doc, class Visit>
+  requires std::is_same_v<std::remove_const_t<Doc>, Document>
+void for_each_id_counter(Doc& doc, Visit&& visit) {
+  std::apply(
+      [&](const auto&... c) {
+        const auto one = [&](const auto& entry) {
+          if constexpr (kHasIdCounter<std::remove_cvref_t<decltype(entry)>>) visit(entry.counter_name, doc.*(entry.counter));
+        };
+        (one(c), ...);
+      },
+      kDocumentCollections);
 }
 
 // Elements with an id and a revision (shapes, fibre fields, fills); ink strokes have neither.

@@ -1,10 +1,14 @@
 // The story in the editor, end to end in the core: arrows drawn on elements move them at
 // the speed they were drawn, random motion, events recorded and restored, play and seek
-// agreeing bit for bit, undo.
+// agreeing bit for bit, undo, and the story saved in the scene file and loaded back.
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include <glm/geometric.hpp>
 
@@ -12,6 +16,7 @@
 #include "derive/fill_service.hpp"
 #include "edit/editor.hpp"
 #include "edit/tools/arrow_tool.hpp"
+#include "io/scene_file.hpp"
 
 namespace bs {
 namespace {
@@ -205,6 +210,143 @@ TEST(Story, ArrowsAreDrawnWhileEditingAndHiddenInPlayMode) {
   ASSERT_NE(t.ed.find_tool<ArrowTool>()->selected(), 0u);
   ASSERT_TRUE(t.act("arrow.delete"));
   EXPECT_TRUE(t.ed.document().trajectories.empty());
+}
+
+// A fresh directory for one test's scene files.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const char* name)
+      : path(std::filesystem::temp_directory_path() / (std::string(name) + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+// The document with every revision zeroed: a loaded scene gets fresh revisions (they
+// belong to the editing history), everything else must come back as it was.
+Document without_revisions(Document d) {
+  for_each_collection(d, [](std::string_view, auto& collection) {
+    using T = typename std::remove_cvref_t<decltype(collection)>::value_type;
+    if constexpr (RevisedElement<T>)
+      for (T& x : collection) x.revision = 0;
+  });
+  d.revision = 0;
+  return d;
+}
+
+// A story with every kind of motion: a bacterium wandering (by default), a white cell on
+// an arrow from the start, an event recorded at 2 s, and a red cell on an arrow attached
+// to that event.
+void make_story(Table& t) {
+  t.paint_cell({0.3f, 0.5f}, "bacterium");
+  t.paint_cell({0.6f, 0.4f}, "white_cell");
+  t.paint_cell({0.5f, 0.7f}, "red_cell");
+  ASSERT_EQ(t.ed.document().shapes.size(), 3u);
+  ASSERT_TRUE(t.act("tool.arrow"));
+  t.draw({{0.6f, 0.4f}, {0.65f, 0.45f}, {0.7f, 0.5f}, {0.72f, 0.58f}}, {t.now, t.now + 0.7, t.now + 1.5, t.now + 2.5});
+  ASSERT_TRUE(t.act("timeline.play"));
+  t.run(2.0);
+  ASSERT_TRUE(t.act("timeline.pause"));
+  ASSERT_TRUE(t.act("timeline.add_event"));
+  // The red cell has not moved: an arrow drawn on it now starts at the event, attached to it.
+  t.draw({{0.5f, 0.7f}, {0.45f, 0.65f}, {0.4f, 0.68f}}, {t.now, t.now + 0.4, t.now + 1.2});
+  const Document& d = t.ed.document();
+  ASSERT_EQ(d.trajectories.size(), 2u);
+  ASSERT_EQ(d.events.size(), 1u);
+  ASSERT_EQ(d.motions.size(), 1u);
+  ASSERT_EQ(d.trajectories[1].event, d.events[0].id);
+  ASSERT_TRUE(t.act("timeline.play"));
+  t.run(1.5);
+  ASSERT_TRUE(t.act("timeline.pause"));
+}
+
+const std::int64_t kSteps[] = {0, 1, 60, 119, 120, 121, 150, 210, 299, 480};
+
+std::vector<StoryState> states_at_steps(Table& t) {
+  std::vector<StoryState> out;
+  for (const std::int64_t step : kSteps) {
+    EXPECT_TRUE(t.act("timeline.seek", std::to_string(double(step) * kSimStep)));
+    EXPECT_EQ(t.ed.timeline().step(), step);
+    out.push_back(t.ed.story_state());
+  }
+  return out;
+}
+
+TEST(StoryScene, SavedClearedAndLoadedTheStoryPlaysTheSameBitForBit) {
+  const TempDir dir("bs_story_scene_test");
+  const std::string path = (dir.path / "story.json").string();
+  Table t;
+  make_story(t);
+  const std::int64_t playhead = t.ed.timeline().step();
+  const StoryState at_playhead = t.ed.story_state();
+  const Document before = t.ed.document();
+  const std::vector<StoryState> expected = states_at_steps(t);
+  // The story moves: the states differ from rest and from one step to the next.
+  EXPECT_NE(expected[3], expected[6]);
+  EXPECT_NE(expected[7], expected[8]);
+  std::size_t moving = 0;
+  for (const auto& [ref, s] : expected.back().elements) moving += s.offset != glm::vec3(0.0f);
+  EXPECT_EQ(moving, 3u);
+
+  t.act("timeline.seek", std::to_string(double(playhead) * kSimStep));
+  ASSERT_TRUE(t.act("scene.save", path));
+  ASSERT_TRUE(t.act("edit.clear"));
+  EXPECT_TRUE(t.ed.document().empty());
+  EXPECT_TRUE(t.ed.story_state().elements.empty());
+  ASSERT_TRUE(t.act("scene.load", path));
+
+  // The story came back whole (revisions are the editor's own), and the player was
+  // handed it: at the playhead and at every step it is what it was, bit for bit.
+  EXPECT_EQ(without_revisions(t.ed.document()), without_revisions(before));
+  EXPECT_EQ(t.ed.timeline().step(), playhead);
+  EXPECT_EQ(t.ed.story_state(), at_playhead);
+  EXPECT_EQ(states_at_steps(t), expected);
+  // And played rather than sought.
+  t.act("timeline.seek", "0");
+  t.act("timeline.play");
+  t.run(double(kSteps[7]) * kSimStep);
+  EXPECT_EQ(t.ed.story_state(), expected[7]);
+}
+
+TEST(StoryScene, RemovingAnEventRemovesItsArrowsAndTheSceneStillSaves) {
+  const TempDir dir("bs_story_event_test");
+  Table t;
+  make_story(t);
+  const std::uint32_t event = t.ed.document().events[0].id;
+  ASSERT_TRUE(t.act("timeline.remove_event", std::to_string(event)));
+  ASSERT_EQ(t.ed.document().trajectories.size(), 1u);  // the attached one went with it
+  EXPECT_EQ(t.ed.document().trajectories[0].event, 0u);
+  const std::string path = (dir.path / "without.json").string();
+  ASSERT_TRUE(t.act("scene.save", path));
+  auto saved = load_document(path);
+  ASSERT_TRUE(saved.has_value()) << saved.error();
+  EXPECT_TRUE(saved->events.empty());
+  EXPECT_EQ(saved->trajectories.size(), 1u);
+  // Undo brings both back.
+  ASSERT_TRUE(t.act("edit.undo"));
+  EXPECT_EQ(t.ed.document().events.size(), 1u);
+  EXPECT_EQ(t.ed.document().trajectories.size(), 2u);
+}
+
+TEST(StoryScene, ARefusedSceneLeavesTheStoryAsItWas) {
+  const TempDir dir("bs_story_refused_test");
+  Table t;
+  make_story(t);
+  const std::string good = (dir.path / "good.json").string();
+  ASSERT_TRUE(t.act("scene.save", good));
+  // The same scene with an arrow attached to an event that is not in it.
+  std::ifstream in(good);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Document doc = *parse_document(text, "good.json");
+  doc.trajectories[1].event = 77;
+  const std::string bad = (dir.path / "bad.json").string();
+  std::ofstream(bad) << serialize_document(doc);
+  const Document before = t.ed.document();
+  const StoryState state = t.ed.story_state();
+  EXPECT_FALSE(t.act("scene.load", bad));
+  EXPECT_EQ(t.ed.document(), before);
+  EXPECT_EQ(t.ed.story_state(), state);
 }
 
 }  // namespace

@@ -13,10 +13,14 @@
 #include <limits>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "core/paths.hpp"
+#include "core/rng.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -150,10 +154,71 @@ public:
         eq(p + ".seed", x.seed, y.seed);
         eq(p + ".revision", x.revision, y.revision);
       }
+    if (size("trajectories", a.trajectories.size(), b.trajectories.size()))
+      for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
+        const std::string p = "trajectories[" + std::to_string(i) + "]";
+        const Trajectory &x = a.trajectories[i], &y = b.trajectories[i];
+        eq(p + ".id", x.id, y.id);
+        ref(p + ".element", x.element, y.element);
+        eq(p + ".event", x.event, y.event);
+        eq(p + ".start", x.start, y.start);
+        v(p + ".origin", x.origin, y.origin);
+        eq(p + ".revision", x.revision, y.revision);
+        if (size(p + ".samples", x.samples.size(), y.samples.size()))
+          for (std::size_t k = 0; k < x.samples.size(); ++k) {
+            const std::string q = p + ".samples[" + std::to_string(k) + "]";
+            d(q + ".t", x.samples[k].t, y.samples[k].t);
+            v(q + ".d", x.samples[k].d, y.samples[k].d);
+          }
+      }
+    if (size("motions", a.motions.size(), b.motions.size()))
+      for (std::size_t i = 0; i < a.motions.size(); ++i) {
+        const std::string p = "motions[" + std::to_string(i) + "]";
+        const RandomMotion &x = a.motions[i], &y = b.motions[i];
+        eq(p + ".id", x.id, y.id);
+        eq(p + ".shape", x.shape, y.shape);
+        f(p + ".speed", x.speed, y.speed);
+        f(p + ".range", x.range, y.range);
+        eq(p + ".seed", x.seed, y.seed);
+        eq(p + ".revision", x.revision, y.revision);
+      }
+    if (size("events", a.events.size(), b.events.size()))
+      for (std::size_t i = 0; i < a.events.size(); ++i) {
+        const std::string p = "events[" + std::to_string(i) + "]";
+        const StoryEvent &x = a.events[i], &y = b.events[i];
+        eq(p + ".id", x.id, y.id);
+        eq(p + ".step", x.step, y.step);
+        eq(p + ".label", x.label, y.label);
+        eq(p + ".revision", x.revision, y.revision);
+        eq(p + ".recorded.step", x.recorded.step, y.recorded.step);
+        if (size(p + ".recorded.elements", x.recorded.elements.size(), y.recorded.elements.size()))
+          for (std::size_t k = 0; k < x.recorded.elements.size(); ++k) {
+            const std::string q = p + ".recorded.elements[" + std::to_string(k) + "]";
+            const auto &[rx, sx] = x.recorded.elements[k];
+            const auto &[ry, sy] = y.recorded.elements[k];
+            ref(q + ".element", rx, ry);
+            v(q + ".offset", sx.offset, sy.offset);
+            for (int c = 0; c < 4; ++c) f(q + ".rotation[" + std::to_string(c) + "]", sx.rotation[c], sy.rotation[c]);
+            f(q + ".scale", sx.scale, sy.scale);
+            f(q + ".opacity", sx.opacity, sy.opacity);
+            eq(q + ".visible", sx.visible, sy.visible);
+            v(q + ".wander", sx.wander, sy.wander);
+            v(q + ".velocity", sx.velocity, sy.velocity);
+          }
+      }
     eq("next_shape_id", a.next_shape_id, b.next_shape_id);
     eq("next_fibre_id", a.next_fibre_id, b.next_fibre_id);
     eq("next_fill_id", a.next_fill_id, b.next_fill_id);
+    eq("next_trajectory_id", a.next_trajectory_id, b.next_trajectory_id);
+    eq("next_motion_id", a.next_motion_id, b.next_motion_id);
+    eq("next_event_id", a.next_event_id, b.next_event_id);
     eq("revision", a.revision, b.revision);
+  }
+
+  void ref(const std::string& p, const ElementRef& a, const ElementRef& b) {
+    eq(p + ".shape", a.shape, b.shape);
+    eq(p + ".fill", a.fill, b.fill);
+    eq(p + ".clone", a.clone, b.clone);
   }
 
 private:
@@ -172,6 +237,86 @@ private:
 // ---------------------------------------------------------------------------------------
 // A rich document: every member set to something other than its default, floats that
 // have no short decimal form.
+
+// The story of the rich document: trajectories on a shape and on a clone (that one
+// attached to an event), random motions, two events (not in step order) whose recorded
+// states cover shapes and clones with every member of the state set.
+void add_story(Document& doc) {
+  Trajectory walk;  // shape 3 along a curve drawn at uneven speed, from story step 30
+  walk.id = 1;
+  walk.element = {3, 0, 0};
+  walk.start = 30;
+  walk.origin = {-7.125f, 1.0f / 3.0f, 250.5f};
+  walk.revision = 8;
+  for (int i = 0; i < 20; ++i) {
+    const double t = i == 0 ? 0.0 : i / 60.0 + i * i * 1e-3;
+    const glm::vec3 d = i == 0 ? glm::vec3(0.0f) : glm::vec3(std::sin(0.3f * i) * 11.0f, -0.7f * i, 1e-5f * i);
+    walk.samples.push_back({t, d});
+  }
+  doc.trajectories.push_back(walk);
+
+  Trajectory clone_path;  // clone 7 of fill 1 (source shape 1), 12 steps after event 5
+  clone_path.id = 4;
+  clone_path.element = {1, 1, 7};
+  clone_path.event = 5;
+  clone_path.start = 12;
+  clone_path.origin = {3.0f, -0.0f, 0.1f};
+  clone_path.revision = 9;
+  clone_path.samples = {{0.0, glm::vec3(0.0f)}, {0.1, {1.0f / 7.0f, 0.0f, 0.0f}}, {2.5, {-3.0f, 2.0f, 0.5f}}};
+  doc.trajectories.push_back(clone_path);
+
+  RandomMotion wander;
+  wander.id = 1;
+  wander.shape = 1;
+  wander.speed = 4.0f;
+  wander.range = 30.0f;
+  wander.seed = 0x6261637465726961ULL ^ 1u;
+  wander.revision = 10;
+  doc.motions.push_back(wander);
+  RandomMotion slow;
+  slow.id = 3;
+  slow.shape = 4;
+  slow.speed = 0.1f;
+  slow.range = 0.0f;  // unbounded
+  slow.seed = ~std::uint64_t(0);
+  slow.revision = 11;
+  doc.motions.push_back(slow);
+
+  const auto state = [](float k, bool visible) {
+    ElementState s;
+    s.offset = {k * 1.1f, -0.0f, k / 3.0f};
+    s.rotation = glm::normalize(glm::quat(0.9f, 0.1f * k, -0.3f, 0.2f));
+    s.scale = 1.0f + k / 7.0f;
+    s.opacity = 0.5f + 0.01f * k;
+    s.visible = visible;
+    s.wander = {0.3f * k, 1e-7f, -2.0f};
+    s.velocity = {-k / 9.0f, 0.25f, 1e-20f};
+    return s;
+  };
+  StoryEvent later;  // created first, at 4 s
+  later.id = 2;
+  later.step = 240;
+  later.label = "the white cell arrives é";
+  later.revision = 12;
+  later.recorded.step = 240;
+  later.recorded.elements = {{{1, 0, 0}, state(1, true)},
+                             {{1, 1, 0}, state(2, true)},
+                             {{1, 1, 7}, state(3, false)},
+                             {{3, 1, 2}, state(4, true)},
+                             {{4, 0, 0}, ElementState{}}};
+  doc.events.push_back(later);
+  StoryEvent earlier;  // at 1.5 s
+  earlier.id = 5;
+  earlier.step = 90;
+  earlier.revision = 13;
+  earlier.recorded.step = 90;
+  earlier.recorded.elements = {{{3, 0, 0}, state(5, true)}};
+  doc.events.push_back(earlier);
+
+  doc.next_trajectory_id = 5;
+  doc.next_motion_id = 4;
+  doc.next_event_id = 6;
+}
 
 Document rich_document() {
   Document doc;
@@ -253,6 +398,7 @@ Document rich_document() {
   fill.revision = 3;
   doc.fills.push_back(fill);
 
+  add_story(doc);
   doc.next_shape_id = 5;
   doc.next_fibre_id = 3;
   doc.next_fill_id = 2;
@@ -309,8 +455,183 @@ TEST_F(SceneFiles, RichDocumentRoundTripsMemberByMember) {
   changed = *back;
   changed.ink[0].samples[0].pos.x = 0.0f;  // +0 instead of -0
   EXPECT_FALSE(documents_equal(doc, changed));
+  changed = *back;
+  changed.events[0].recorded.elements[2].second.rotation.z =
+      std::nextafter(changed.events[0].recorded.elements[2].second.rotation.z, 2.0f);
+  EXPECT_FALSE(documents_equal(doc, changed));
+  changed = *back;
+  changed.trajectories[0].samples[7].t = std::nextafter(changed.trajectories[0].samples[7].t, 2.0);
+  EXPECT_FALSE(documents_equal(doc, changed));
+  // The model's own equality agrees (it sees every member, revisions included).
+  EXPECT_EQ(doc, *back);
   // Writing what was read gives the same bytes.
   EXPECT_EQ(serialize_document(*back), read_all(file));
+}
+
+// Stories of every size and shape, from a seeded generator: each comes back exactly.
+Document random_story_document(std::uint64_t seed) {
+  Rng rng(seed);
+  Document doc;
+  const std::uint32_t shapes = 1 + rng.below(6);
+  for (std::uint32_t i = 0; i < shapes; ++i) {
+    Shape s;
+    s.id = 2 * i + 1;
+    s.category = ShapeCategory::bacterium;
+    s.color = category_info(s.category).color;
+    s.asset = "cell " + std::to_string(i) + ".glb";
+    s.asset_offset = {float(rng.normal(0, 50)), float(rng.normal(0, 50)), float(rng.normal(0, 50))};
+    doc.shapes.push_back(s);
+  }
+  doc.next_shape_id = 2 * shapes + 1;
+  ContainerFill fill;
+  fill.id = 1 + rng.below(100);
+  fill.container = 1;
+  fill.elements = {doc.shapes.back().id};
+  doc.fills.push_back(fill);
+  doc.next_fill_id = fill.id + 1;
+  const auto any_ref = [&] {
+    const std::uint32_t shape = doc.shapes[rng.below(shapes)].id;
+    return rng.below(2) ? ElementRef{shape, fill.id, rng.below(1000)} : ElementRef{shape, 0, 0};
+  };
+  const auto vec = [&](double sigma) {
+    return glm::vec3(float(rng.normal(0, sigma)), float(rng.normal(0, sigma)), float(rng.normal(0, sigma)));
+  };
+
+  const std::uint32_t events = rng.below(4);
+  std::uint32_t id = 0;
+  for (std::uint32_t i = 0; i < events; ++i) {
+    StoryEvent e;
+    e.id = id += 1 + rng.below(3);
+    e.step = std::int64_t(i) * 97 + rng.below(90);
+    e.recorded.step = e.step;
+    std::vector<std::pair<ElementRef, ElementState>> states;
+    for (std::uint32_t k = 0, n = rng.below(40); k < n; ++k) {
+      ElementState st;
+      st.offset = vec(20);
+      st.rotation = glm::normalize(glm::quat(float(rng.normal()), float(rng.normal()), float(rng.normal()),
+                                             float(rng.normal())));
+      st.scale = float(rng.uniform(0.1, 3.0));
+      st.opacity = float(rng.uniform());
+      st.visible = rng.below(4) != 0;
+      st.wander = vec(5);
+      st.velocity = vec(2);
+      states.push_back({any_ref(), st});
+    }
+    std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& st : states)
+      if (e.recorded.elements.empty() || e.recorded.elements.back().first < st.first) e.recorded.elements.push_back(st);
+    e.revision = rng.next_u64();
+    doc.events.push_back(std::move(e));
+  }
+  doc.next_event_id = id + 1;
+
+  id = 0;
+  for (std::uint32_t i = 0, n = rng.below(5); i < n; ++i) {
+    Trajectory t;
+    t.id = id += 1 + rng.below(3);
+    t.element = any_ref();
+    t.event = !doc.events.empty() && rng.below(2) ? doc.events[rng.below(events)].id : 0;
+    t.start = rng.below(600);
+    t.origin = vec(100);
+    double time = 0.0;
+    t.samples.push_back({0.0, glm::vec3(0.0f)});
+    for (std::uint32_t k = 0, m = rng.below(300); k < m; ++k) {
+      time += rng.uniform(1e-6, 0.05);
+      t.samples.push_back({time, vec(30)});
+    }
+    doc.trajectories.push_back(std::move(t));
+  }
+  doc.next_trajectory_id = id + 1 + rng.below(5);
+
+  id = 0;
+  for (const Shape& s : doc.shapes)
+    if (rng.below(2)) {
+      RandomMotion m;
+      m.id = id += 1;
+      m.shape = s.id;
+      m.speed = float(rng.uniform(0, 10));
+      m.range = float(rng.uniform(0, 60));
+      m.seed = rng.next_u64();
+      doc.motions.push_back(m);
+    }
+  doc.next_motion_id = id + 1;
+  doc.revision = rng.next_u64();
+  return doc;
+}
+
+TEST(SceneStory, RandomStoriesRoundTripExactly) {
+  std::size_t states = 0, samples = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Document doc = random_story_document(seed);
+    for (const auto& e : doc.events) states += e.recorded.elements.size();
+    for (const auto& t : doc.trajectories) samples += t.samples.size();
+    const std::string text = serialize_document(doc);
+    auto back = parse_document(text, "story.json");
+    ASSERT_TRUE(back.has_value()) << "seed " << seed << ": " << back.error();
+    EXPECT_TRUE(documents_equal(doc, *back)) << "seed " << seed;
+    EXPECT_EQ(doc, *back) << "seed " << seed;
+    EXPECT_EQ(serialize_document(*back), text) << "seed " << seed;
+  }
+  // The generator did make stories (not forty empty ones).
+  EXPECT_GT(states, 500u);
+  EXPECT_GT(samples, 2000u);
+}
+
+TEST(SceneStory, PreviousVersionLoadsWithAnEmptyStory) {
+  // What the version-1 writer wrote: no story collections, no story counters.
+  json j = json::parse(serialize_document(rich_document()));
+  j["version"] = 1;
+  for (const char* name : {"trajectories", "motions", "events", "next_trajectory_id", "next_motion_id", "next_event_id"})
+    j.erase(name);
+  auto back = parse_document(j.dump(), "old.json");
+  ASSERT_TRUE(back.has_value()) << back.error();
+  Document expected = rich_document();
+  expected.trajectories.clear();
+  expected.motions.clear();
+  expected.events.clear();
+  expected.next_trajectory_id = expected.next_motion_id = expected.next_event_id = 1;
+  EXPECT_TRUE(documents_equal(expected, *back));
+  EXPECT_EQ(expected, *back);
+  // Saved again, it is a current file that holds the (empty) story.
+  const json again = json::parse(serialize_document(*back));
+  EXPECT_EQ(again.at("version"), kSceneFormatVersion);
+  EXPECT_EQ(again.at("events"), json::array());
+  EXPECT_EQ(again.at("next_event_id"), 1);
+}
+
+TEST(SceneStory, CurrentVersionRequiresTheStoryMembers) {
+  for (const char* name : {"trajectories", "motions", "events", "next_trajectory_id", "next_motion_id", "next_event_id"}) {
+    json j = json::parse(serialize_document(rich_document()));
+    j.erase(name);
+    const auto r = parse_document(j.dump(), "bad.json");
+    ASSERT_FALSE(r.has_value()) << name;
+    EXPECT_EQ(r.error(), std::string("bad.json: ") + name + ": missing");
+  }
+}
+
+TEST_F(SceneFiles, NonUtf8EventLabelIsRefusedOnSave) {
+  Document doc = rich_document();
+  doc.events[1].label = "bad\xc3(";
+  const auto r = save_document(m_dir / "scene.json", doc);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().find("events[1].label: the text is not valid UTF-8"), std::string::npos) << r.error();
+  EXPECT_TRUE(dir_entries().empty());
+}
+
+TEST_F(SceneFiles, NonFiniteStoryValueIsRefusedOnSave) {
+  Document doc = rich_document();
+  doc.events[0].recorded.elements[3].second.velocity.y = std::numeric_limits<float>::infinity();
+  auto r = save_document(m_dir / "scene.json", doc);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().find("events[0].recorded.elements[3].velocity[1]: expected a number, got null"),
+            std::string::npos) << r.error();
+  doc = rich_document();
+  doc.trajectories[0].samples[4].t = std::numeric_limits<double>::quiet_NaN();
+  r = save_document(m_dir / "scene.json", doc);
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().find("trajectories[0].samples[4].t: expected a number, got null"), std::string::npos)
+      << r.error();
+  EXPECT_TRUE(dir_entries().empty());
 }
 
 TEST_F(SceneFiles, EmptyDocumentRoundTrips) {
@@ -326,7 +647,7 @@ TEST_F(SceneFiles, SavedFileIsJsonWithTheFormatHeader) {
   ASSERT_TRUE(save_document(file, rich_document()).has_value());
   const json j = json::parse(read_all(file));  // throws (fails the test) when not JSON
   EXPECT_EQ(j.at("format"), "bio-sketch-scene");
-  EXPECT_EQ(j.at("version"), 1);
+  EXPECT_EQ(j.at("version"), kSceneFormatVersion);
   EXPECT_EQ(j.at("shapes").size(), 3u);
   EXPECT_EQ(j.at("shapes")[2].at("parts").size(), 2u);
   EXPECT_EQ(j.at("shapes")[2].at("parts")[0].at("region").at("stamps").size(), 25u);
@@ -346,6 +667,9 @@ TEST_F(SceneFiles, UnknownMembersAreIgnored) {
   j["ink"][1]["tool"] = "pencil";
   j["fibres"][0]["exemplar"]["strokes"][0]["style"] = {{"dash", {1, 2}}};
   j["fills"][0]["note"] = nullptr;
+  j["trajectories"][0]["samples"][3]["pressure"] = 0.5;
+  j["events"][0]["recorded"]["elements"][1]["colour"] = {1, 0, 0};
+  j["motions"][1]["kind"] = "brownian";
   auto back = parse_document(j.dump(), "future.json");
   ASSERT_TRUE(back.has_value()) << back.error();
   EXPECT_TRUE(documents_equal(rich_document(), *back));
@@ -366,9 +690,8 @@ TEST_F(SceneFiles, PartsWithoutAViewHeightLoadAsNotRecorded) {
   EXPECT_TRUE(documents_equal(expected, *back));
 }
 
-TEST(SceneFixture, GoodSceneLoads) {
-  auto doc = load_document(kScenes / "good_scene.json");
-  ASSERT_TRUE(doc.has_value()) << doc.error();
+// The sketch both fixtures hold (the version-1 one is the version-2 one without its story).
+void expect_fixture_sketch(const Document* doc) {
   ASSERT_EQ(doc->ink.size(), 1u);
   ASSERT_EQ(doc->ink[0].samples.size(), 3u);
   EXPECT_FLOAT_EQ(doc->ink[0].samples[1].pressure, 0.8f);
@@ -387,8 +710,63 @@ TEST(SceneFixture, GoodSceneLoads) {
   EXPECT_EQ(doc->fills[0].elements, (std::vector<std::uint32_t>{2}));
   EXPECT_EQ(doc->next_shape_id, 3u);
   EXPECT_EQ(doc->revision, 12u);
+}
+
+TEST(SceneFixture, GoodSceneLoads) {
+  auto doc = load_document(kScenes / "good_scene.json");
+  ASSERT_TRUE(doc.has_value()) << doc.error();
+  expect_fixture_sketch(&*doc);
+  ASSERT_EQ(doc->trajectories.size(), 2u);
+  const Trajectory& walk = doc->trajectories[0];
+  EXPECT_EQ(walk.element, (ElementRef{2, 0, 0}));
+  EXPECT_EQ(walk.event, 0u);
+  ASSERT_EQ(walk.samples.size(), 3u);
+  EXPECT_DOUBLE_EQ(walk.duration(), 1.25);
+  EXPECT_EQ(walk.samples[2].d, glm::vec3(20.0f, 5.0f, -0.5f));
+  const Trajectory& clone_path = doc->trajectories[1];
+  EXPECT_EQ(clone_path.element, (ElementRef{2, 1, 0}));
+  EXPECT_EQ(clone_path.event, 1u);
+  EXPECT_EQ(clone_path.start, 30);
+  ASSERT_EQ(doc->motions.size(), 1u);
+  EXPECT_EQ(doc->motions[0].shape, 2u);
+  EXPECT_FLOAT_EQ(doc->motions[0].range, 30.0f);
+  ASSERT_EQ(doc->events.size(), 2u);
+  const StoryEvent& ev = doc->events[0];
+  EXPECT_EQ(ev.step, 120);
+  EXPECT_EQ(ev.label, "The bacterium reaches the wall");
+  ASSERT_EQ(ev.recorded.elements.size(), 3u);
+  const ElementState* turned = ev.recorded.find({2, 1, 0});
+  ASSERT_NE(turned, nullptr);
+  EXPECT_FLOAT_EQ(turned->rotation.w, 0.70710677f);  // [w, x, y, z]: a half turn about y
+  EXPECT_FLOAT_EQ(turned->rotation.y, 0.70710677f);
+  EXPECT_FLOAT_EQ(turned->rotation.x, 0.0f);
+  EXPECT_FALSE(turned->visible);
+  EXPECT_EQ(ev.recorded.find({2, 0, 0})->wander, glm::vec3(1.5f, -0.25f, 0.0f));
+  EXPECT_TRUE(doc->events[1].recorded.elements.empty());
+  EXPECT_EQ(doc->next_trajectory_id, 3u);
+  EXPECT_EQ(doc->next_motion_id, 2u);
+  EXPECT_EQ(doc->next_event_id, 3u);
   // And it survives a round trip of its own.
-  EXPECT_TRUE(documents_equal(*doc, *parse_document(serialize_document(*doc), "again")));
+  EXPECT_EQ(*doc, *parse_document(serialize_document(*doc), "again"));
+}
+
+TEST(SceneFixture, Version1SceneLoadsWithAnEmptyStory) {
+  auto doc = load_document(kScenes / "version1_scene.json");
+  ASSERT_TRUE(doc.has_value()) << doc.error();
+  expect_fixture_sketch(&*doc);
+  EXPECT_TRUE(doc->trajectories.empty());
+  EXPECT_TRUE(doc->motions.empty());
+  EXPECT_TRUE(doc->events.empty());
+  EXPECT_EQ(doc->next_trajectory_id, 1u);
+  EXPECT_EQ(doc->next_event_id, 1u);
+  // The same sketch as the current fixture.
+  Document current = *load_document(kScenes / "good_scene.json");
+  current.trajectories.clear();
+  current.motions.clear();
+  current.events.clear();
+  current.next_trajectory_id = current.next_motion_id = current.next_event_id = 1;
+  EXPECT_EQ(*doc, current);
+  EXPECT_EQ(*doc, *parse_document(serialize_document(*doc), "again"));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -478,10 +856,11 @@ json& stamp17(json& j) { return j["shapes"][2]["parts"][0]["region"]["stamps"][1
 const BadCase kBadCases[] = {
     {"format", [](json& j) { j["format"] = "bio-sketch-trace"; }, "format", "expected \"bio-sketch-scene\""},
     {"no_format", [](json& j) { j.erase("format"); }, "format", "missing (not a Bio-Sketch scene file)"},
-    {"version", [](json& j) { j["version"] = 2; }, "version", "version 2 is not supported"},
+    {"version", [](json& j) { j["version"] = 3; }, "version", "version 3 is not supported (this build reads versions 1 to 2)"},
+    {"version_zero", [](json& j) { j["version"] = 0; }, "version", "version 0 is not supported"},
     {"version_type", [](json& j) { j["version"] = "1"; }, "version", "expected an integer"},
     // The header is reported before problems further in, which a newer version may explain.
-    {"version_first", [](json& j) { j["version"] = 2; stamp17(j)["radius"] = -1; }, "version", "not supported"},
+    {"version_first", [](json& j) { j["version"] = 3; stamp17(j)["radius"] = -1; }, "version", "not supported"},
     {"missing_member", [](json& j) { j["shapes"][2].erase("color"); }, "shapes[2].color", "missing"},
     {"missing_top", [](json& j) { j.erase("fills"); }, "fills", "missing"},
     {"missing_samples", [](json& j) { j["ink"][1].erase("samples"); }, "ink[1].samples", "missing"},
@@ -528,6 +907,59 @@ const BadCase kBadCases[] = {
     {"asset_empty", [](json& j) { j["shapes"][1]["asset"]["path"] = ""; }, "shapes[1].asset.path", "empty"},
     {"asset_control", [](json& j) { j["shapes"][1]["asset"]["path"] = std::string("a\0b", 3); }, "shapes[1].asset.path", "control character"},
     {"asset_type", [](json& j) { j["shapes"][1]["asset"] = "cell.glb"; }, "shapes[1].asset", "expected null or"},
+    // The story (version 2).
+    {"missing_story", [](json& j) { j.erase("motions"); }, "motions", "missing"},
+    {"missing_story_counter", [](json& j) { j.erase("next_trajectory_id"); }, "next_trajectory_id", "missing"},
+    {"story_array", [](json& j) { j["events"] = json::object(); }, "events", "expected an array, got an object"},
+    {"duplicate_trajectory_id", [](json& j) { j["trajectories"][1]["id"] = 1; }, "trajectories[1].id", "id 1 is also used by trajectories[0]"},
+    {"duplicate_motion_id", [](json& j) { j["motions"][1]["id"] = 1; }, "motions[1].id", "id 1 is also used by motions[0]"},
+    {"duplicate_event_id", [](json& j) { j["events"][1]["id"] = 2; }, "events[1].id", "id 2 is also used by events[0]"},
+    {"zero_trajectory_id", [](json& j) { j["trajectories"][0]["id"] = 0; }, "trajectories[0].id", "0 is not an id"},
+    {"zero_event_id", [](json& j) { j["events"][1]["id"] = 0; }, "events[1].id", "0 is not an id"},
+    {"trajectory_counter", [](json& j) { j["next_trajectory_id"] = 4; }, "next_trajectory_id", "4 is not above the largest id in trajectories (4)"},
+    {"motion_counter", [](json& j) { j["next_motion_id"] = 2; }, "next_motion_id", "2 is not above the largest id in motions (3)"},
+    {"event_counter", [](json& j) { j["next_event_id"] = 5; }, "next_event_id", "5 is not above the largest id in events (5)"},
+    {"first_sample_time", [](json& j) { j["trajectories"][0]["samples"][0]["t"] = 0.25; }, "trajectories[0].samples[0].t", "0.25 is not 0 (a trajectory's first sample is at time 0)"},
+    {"first_sample_offset", [](json& j) { j["trajectories"][1]["samples"][0]["d"] = {0, 1.5, 0}; }, "trajectories[1].samples[0].d", "[0,1.5,0] is not [0,0,0]"},
+    {"sample_time_repeated", [](json& j) { auto& s = j["trajectories"][0]["samples"]; s[3]["t"] = s[2]["t"]; }, "trajectories[0].samples[3].t", "is not after the previous sample's"},
+    {"sample_time_back", [](json& j) { j["trajectories"][0]["samples"][5]["t"] = 0.01; }, "trajectories[0].samples[5].t", "0.01 is not after the previous sample's"},
+    {"sample_time_negative", [](json& j) { j["trajectories"][1]["samples"][1]["t"] = -0.5; }, "trajectories[1].samples[1].t", "-0.5 is outside [0,86400]"},
+    {"sample_time_huge", [](json& j) { j["trajectories"][1]["samples"][2]["t"] = 1e9; }, "trajectories[1].samples[2].t", "1e+09 is outside [0,86400]"},
+    {"sample_offset_type", [](json& j) { j["trajectories"][0]["samples"][4]["d"][2] = "up"; }, "trajectories[0].samples[4].d[2]", "expected a number, got string \"up\""},
+    {"no_samples", [](json& j) { j["trajectories"][1]["samples"] = json::array(); }, "trajectories[1].samples", "empty"},
+    {"missing_samples_story", [](json& j) { j["trajectories"][1].erase("samples"); }, "trajectories[1].samples", "missing"},
+    {"trajectory_start", [](json& j) { j["trajectories"][0]["start"] = -1; }, "trajectories[0].start", "-1 is outside [0,5184000]"},
+    {"trajectory_start_float", [](json& j) { j["trajectories"][0]["start"] = 1.5; }, "trajectories[0].start", "expected an integer"},
+    {"trajectory_origin", [](json& j) { j["trajectories"][0]["origin"] = {1, 2}; }, "trajectories[0].origin", "expected an array of 3 numbers"},
+    {"element_zero", [](json& j) { j["trajectories"][0]["element"]["shape"] = 0; }, "trajectories[0].element.shape", "0 is not an id"},
+    {"element_clone_without_fill", [](json& j) { j["trajectories"][0]["element"]["clone"] = 3; }, "trajectories[0].element.clone", "3 without a fill"},
+    {"element_type", [](json& j) { j["trajectories"][0]["element"] = 3; }, "trajectories[0].element", "expected an object, got number 3"},
+    {"trajectory_shape", [](json& j) { j["trajectories"][0]["element"]["shape"] = 2; }, "trajectories[0].element.shape", "shape 2 does not exist"},
+    {"trajectory_fill", [](json& j) { j["trajectories"][1]["element"]["fill"] = 9; }, "trajectories[1].element.fill", "fill 9 does not exist"},
+    {"trajectory_event", [](json& j) { j["trajectories"][1]["event"] = 7; }, "trajectories[1].event", "event 7 does not exist"},
+    {"motion_shape", [](json& j) { j["motions"][0]["shape"] = 2; }, "motions[0].shape", "shape 2 does not exist"},
+    {"motion_twice", [](json& j) { j["motions"][1]["shape"] = 1; }, "motions[1].shape", "shape 1 already has random motion (motions[0])"},
+    {"motion_speed", [](json& j) { j["motions"][1]["speed"] = -1; }, "motions[1].speed", "-1 is negative"},
+    {"motion_range", [](json& j) { j["motions"][0]["range"] = "far"; }, "motions[0].range", "expected a number"},
+    {"motion_seed", [](json& j) { j["motions"][0]["seed"] = -3; }, "motions[0].seed", "-3 is negative"},
+    {"event_step_twice", [](json& j) { j["events"][1]["step"] = 240; j["events"][1]["recorded"]["step"] = 240; }, "events[1].step", "step 240 is also the step of events[0]"},
+    {"event_step_negative", [](json& j) { j["events"][0]["step"] = -60; }, "events[0].step", "-60 is outside [0,5184000]"},
+    {"event_recorded_step", [](json& j) { j["events"][0]["recorded"]["step"] = 239; }, "events[0].recorded.step", "239 is not the event's step 240"},
+    {"event_label", [](json& j) { j["events"][0]["label"] = 7; }, "events[0].label", "expected a string, got number 7"},
+    {"event_label_long", [](json& j) { j["events"][0]["label"] = std::string(5000, 'x'); }, "events[0].label", "longer than 4096 bytes"},
+    {"missing_recorded", [](json& j) { j["events"][1].erase("recorded"); }, "events[1].recorded", "missing"},
+    {"states_unsorted", [](json& j) { auto& e = j["events"][0]["recorded"]["elements"]; std::swap(e[1], e[2]); }, "events[0].recorded.elements[2].element", "(shape 1, fill 1, clone 0) is not after the previous state's (shape 1, fill 1, clone 7)"},
+    {"states_twice", [](json& j) { auto& e = j["events"][0]["recorded"]["elements"]; e[1] = e[0]; }, "events[0].recorded.elements[1].element", "(shape 1, fill 0, clone 0) is not after the previous state's (shape 1, fill 0, clone 0)"},
+    {"state_shape", [](json& j) { j["events"][0]["recorded"]["elements"][4]["element"]["shape"] = 9; }, "events[0].recorded.elements[4].element.shape", "shape 9 does not exist"},
+    {"state_fill", [](json& j) { j["events"][0]["recorded"]["elements"][3]["element"]["fill"] = 2; }, "events[0].recorded.elements[3].element.fill", "fill 2 does not exist"},
+    {"rotation_length", [](json& j) { j["events"][0]["recorded"]["elements"][1]["rotation"] = {2, 0, 0, 0}; }, "events[0].recorded.elements[1].rotation", "length 2 is not 1 (within 0.001)"},
+    {"rotation_zero", [](json& j) { j["events"][1]["recorded"]["elements"][0]["rotation"] = {0, 0, 0, 0}; }, "events[1].recorded.elements[0].rotation", "length 0 is not 1"},
+    {"rotation_size", [](json& j) { j["events"][0]["recorded"]["elements"][0]["rotation"] = {1, 0, 0}; }, "events[0].recorded.elements[0].rotation", "expected an array of 4 numbers"},
+    {"state_opacity", [](json& j) { j["events"][0]["recorded"]["elements"][2]["opacity"] = 1.5; }, "events[0].recorded.elements[2].opacity", "1.5 is outside [0,1]"},
+    {"state_scale", [](json& j) { j["events"][0]["recorded"]["elements"][2]["scale"] = -2; }, "events[0].recorded.elements[2].scale", "-2 is negative"},
+    {"state_visible", [](json& j) { j["events"][0]["recorded"]["elements"][2]["visible"] = "yes"; }, "events[0].recorded.elements[2].visible", "expected true or false"},
+    {"state_missing", [](json& j) { j["events"][0]["recorded"]["elements"][3].erase("wander"); }, "events[0].recorded.elements[3].wander", "missing"},
+    {"state_float_range", [](json& j) { j["events"][1]["recorded"]["elements"][0]["velocity"][0] = 1e300; }, "events[1].recorded.elements[0].velocity[0]", "beyond the range of a float"},
 };
 
 INSTANTIATE_TEST_SUITE_P(DocumentIo, Refusals, ::testing::ValuesIn(kBadCases),

@@ -91,6 +91,46 @@ TEST(Document, CollectionsAreVisitedOnceEachInFileOrder) {
   EXPECT_EQ(d.next_shape_id, 1u);  // ids are not the collections': they keep counting
 }
 
+TEST(Document, IdCountersAreListedWithTheirCollections) {
+  Document d;
+  d.next_fill_id = 4;
+  d.next_event_id = 9;
+  std::vector<std::pair<std::string, std::uint32_t>> counters;
+  for_each_id_counter(d, [&](std::string_view name, std::uint32_t next) { counters.emplace_back(name, next); });
+  EXPECT_EQ(counters, (std::vector<std::pair<std::string, std::uint32_t>>{{"next_shape_id", 1},
+                                                                        {"next_fibre_id", 1},
+                                                                        {"next_fill_id", 4},
+                                                                        {"next_trajectory_id", 1},
+                                                                        {"next_motion_id", 1},
+                                                                        {"next_event_id", 9}}));
+  // Each counter is its collection's: incrementing one through the visitor reaches the member.
+  for_each_id_counter(d, [](std::string_view, std::uint32_t& next) { ++next; });
+  EXPECT_EQ(d.next_shape_id, 2u);
+  EXPECT_EQ(d.next_motion_id, 2u);
+  EXPECT_EQ(d.next_event_id, 10u);
+  // A counter that moved is a change even when no element did.
+  std::uint64_t counter = 0;
+  const Document before = d;
+  EXPECT_FALSE(stamp_revisions(d, before, counter));
+  d.next_trajectory_id = 7;
+  EXPECT_TRUE(stamp_revisions(d, before, counter));
+}
+
+TEST(Document, EqualityComparesEveryMember) {
+  Document a;
+  a.shapes = {shape(1)};
+  Document b = a;
+  EXPECT_EQ(a, b);
+  b.events.push_back({});
+  EXPECT_NE(a, b);
+  b = a;
+  b.next_motion_id = 3;
+  EXPECT_NE(a, b);
+  b = a;
+  b.revision = 1;
+  EXPECT_NE(a, b);
+}
+
 TEST(Document, RestampGivesEveryElementAFreshRevision) {
   Document d;
   d.shapes = {shape(1), shape(2)};
