@@ -26,4 +26,5 @@ gtest_discover_tests(test_trace_file DISCOVERY_TIMEOUT 60)
 # The scene file: save/load of the document as JSON (io/scene_file.hpp).
 add_executable(test_scene_file scene_file_test.cpp)
 target_link_libraries(test_scene_file PRIVATE bs_io bs_test_util GTest::gtest_main)
+target_compile_definitions(test_scene_file PRIVATE BIOSKETCH_DOCS="${CMAKE_SOURCE_DIR}/docs")
 gtest_discover_tests(test_scene_file DISCOVERY_TIMEOUT 60)

@@ -750,6 +750,21 @@ TEST(SceneFixture, GoodSceneLoads) {
   EXPECT_EQ(*doc, *parse_document(serialize_document(*doc), "again"));
 }
 
+// The example in docs/scene-format.md is a real file, in the writer's own layout.
+TEST(SceneFixture, DocumentedExampleLoadsAndIsWhatTheWriterWrites) {
+  const std::string doc_text = read_all(fs::path(BIOSKETCH_DOCS) / "scene-format.md");
+  const std::size_t begin = doc_text.find("```json\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc_text.find("```", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = doc_text.substr(begin + 8, end - begin - 8);
+  auto doc = parse_document(example, "scene-format.md");
+  ASSERT_TRUE(doc.has_value()) << doc.error();
+  EXPECT_EQ(doc->events.size(), 1u);
+  EXPECT_EQ(doc->trajectories.size(), 2u);
+  EXPECT_EQ(serialize_document(*doc), example);
+}
+
 TEST(SceneFixture, Version1SceneLoadsWithAnEmptyStory) {
   auto doc = load_document(kScenes / "version1_scene.json");
   ASSERT_TRUE(doc.has_value()) << doc.error();
