@@ -13,6 +13,7 @@
 #include "input/trace_player.hpp"
 #include "core/job_pool.hpp"
 #include "edit/editor.hpp"
+#include "io/scene_file.hpp"
 #include "io/trace_file.hpp"
 #include "derive/fibre_service.hpp"
 #include "derive/fill_service.hpp"
@@ -205,6 +206,18 @@ void register_core_steps(Registry& registry) {
                     player->state_at(std::int64_t(33.3 * kSimHz));
                   });
                 }});
+  registry.add({"scene file (case study)",
+                "the case study's document, story included, written as scene-file text and read back with "
+                "every check (what scene.save and scene.load cost, minus the disk)",
+                [] {
+                  auto in = std::make_shared<StoryInput>();
+                  auto doc = std::make_shared<Document>(in->editor.document());
+                  return std::function<void()>([doc] {
+                    auto back = parse_document(serialize_document(*doc), "case study");
+                    if (!back) throw std::runtime_error(back.error());
+                  });
+                },
+                21});
   registry.add({"trace replay (demo, core)",
                 "replay the demo trace's events through palm rejection and the editor, no drawing",
                 [] {
