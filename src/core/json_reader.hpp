@@ -19,7 +19,7 @@
 // a double (with their place). It can stream one top-level array: each element is handed
 // to a callback as a small tree of its own and then dropped, so a large trace costs its
 // events, not a JSON tree of them. (The scene file streams arrays at every depth with a
-// SAX reader of its own, io/scene_file.cpp, and reads each small item through the cursor.)
+// SAX reader of its own, io/scene_stream.hpp, and reads each small item through the cursor.)
 //
 // Place syntax: members joined by ".", array elements as "[i]"; the top level is the
 // empty place (the message is then "file: reason").

@@ -14,7 +14,6 @@ add_library(bs_io
   scene_export.cpp
   asset_library.cpp
 )
-# derive: the export writes derived geometry (meshes, fibres, clones); story: the
-# timeline's range bounds the story steps a scene file may hold.
-target_link_libraries(bs_io PUBLIC bs_model bs_derive bs_story bs_input bs_mesh bs_core
+# derive: the export writes derived geometry (meshes, fibres, clones).
+target_link_libraries(bs_io PUBLIC bs_model bs_derive bs_input bs_mesh bs_core
   PRIVATE TinyGLTF::TinyGLTF)

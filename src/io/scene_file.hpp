@@ -47,6 +47,14 @@ inline constexpr std::size_t kMaxSceneItems = 5'000'000;
 inline constexpr std::size_t kMaxSceneValuesPerItem = 1024;
 // Longest asset path accepted (PATH_MAX on Linux).
 inline constexpr std::size_t kMaxSceneAssetPathBytes = 4096;
+// The latest story step a scene may hold (event steps, trajectory starts): 2^53 steps,
+// millions of years at 60 Hz - past any story, exact as a double, and a start plus an
+// event's step never overflows. (The timeline seeks up to 24 h, but a story left
+// playing goes on past that, and what is recorded there must still save.)
+inline constexpr std::int64_t kMaxSceneStoryStep = std::int64_t(1) << 53;
+// The longest trajectory, in seconds of drawing time (about 32 years: no stroke lasts
+// that long, and its duration in steps stays far inside an int64).
+inline constexpr double kMaxSceneTrajectorySeconds = 1e9;
 // Longest event label accepted.
 inline constexpr std::size_t kMaxSceneLabelBytes = 4096;
 // |length - 1| and |x_axis . y_axis| allowed for a plane's axes.

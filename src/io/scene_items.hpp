@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "io/scene_stream.hpp"
+#include "io/scene_values.hpp"
 #include "model/document.hpp"
 
 namespace bs::scene {
@@ -96,8 +97,5 @@ std::string_view non_utf8_member(const T&) {
 }
 std::string_view non_utf8_member(const Shape& s);
 std::string_view non_utf8_member(const StoryEvent& e);
-
-// "list[i]" and "list[i].member", for the messages of check_references.
-std::string item_place(std::string_view list, std::size_t i, std::string_view member = {});
 
 }  // namespace bs::scene

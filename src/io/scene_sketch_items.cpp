@@ -417,10 +417,4 @@ void check_references(const DocumentIds& ids, std::string_view list, const std::
 
 std::string_view non_utf8_member(const Shape& s) { return is_valid_utf8(s.asset) ? "" : "asset"; }
 
-std::string item_place(std::string_view list, std::size_t i, std::string_view member) {
-  std::string p = std::string(list) + "[" + std::to_string(i) + "]";
-  if (!member.empty()) p = join_json_place(p, member);
-  return p;
-}
-
 }  // namespace bs::scene

@@ -6,19 +6,13 @@
 #include <utility>
 
 #include "core/number_text.hpp"
-#include "core/sim_clock.hpp"
 #include "io/scene_file.hpp"
 #include "io/scene_items.hpp"
 #include "io/scene_values.hpp"
-#include "story/timeline.hpp"
 
 namespace bs::scene {
 
 namespace {
-
-// A story step or duration is within the timeline's range (the longest story it seeks),
-// so that start + event step can never overflow.
-constexpr std::int64_t kMaxStep = std::int64_t(Timeline::kMaxSeconds * kSimHz);
 
 std::string describe(const ElementRef& e) {
   return "(shape " + std::to_string(e.shape) + ", fill " + std::to_string(e.fill) + ", clone " +
@@ -40,7 +34,7 @@ public:
   void finish(const JsonCursor& o) override {
     TrajectorySample s;
     const JsonCursor t = o.at("t");
-    s.t = t.number_in(0.0, Timeline::kMaxSeconds);
+    s.t = t.number_in(0.0, kMaxSceneTrajectorySeconds);
     s.d = o.at("d").vec3();
     if (out.empty()) {
       // The motion is relative: it starts where the element is, at the start of the arrow.
@@ -68,7 +62,7 @@ public:
     t.id = id_at(o.at("id"));
     t.element = element_ref_at(o.at("element"));
     t.event = id_or_zero_at(o.at("event"));
-    t.start = o.at("start").integer(0, kMaxStep);
+    t.start = o.at("start").integer(0, kMaxSceneStoryStep);
     t.origin = o.at("origin").vec3();
     t.revision = o.at("revision").unsigned_integer();
     o.at("samples");
@@ -141,7 +135,7 @@ public:
   }
   void begin() override { m_states.out.clear(); }
   void finish(const JsonCursor& o) override {
-    out.step = o.at("step").integer(0, kMaxStep);
+    out.step = o.at("step").integer(0, kMaxSceneStoryStep);
     o.at("elements");
     out.elements = std::move(m_states.out);
     m_states.out.clear();
@@ -162,7 +156,7 @@ public:
   void finish(const JsonCursor& o) override {
     StoryEvent e;
     e.id = id_at(o.at("id"));
-    e.step = o.at("step").integer(0, kMaxStep);
+    e.step = o.at("step").integer(0, kMaxSceneStoryStep);
     const JsonCursor label = o.at("label");
     e.label = label.string();
     if (e.label.size() > kMaxSceneLabelBytes)

@@ -185,7 +185,7 @@ private:
       m_root.begin();
       return true;
     }
-    // The schema is a dozen levels deep at most; a deeper file is hostile (a frame per level).
+    // The schema is 9 levels deep; a deeper file is hostile (a frame per level).
     if (m_frames.size() >= kMaxDepth) return stop(place(), "nested deeper than " + std::to_string(kMaxDepth) + " levels");
     Frame& parent = m_frames.back();
     Child c = child_of(parent);

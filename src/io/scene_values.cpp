@@ -126,4 +126,10 @@ glm::quat rotation_at(const JsonCursor& v) {
   return glm::quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
 }
 
+std::string item_place(std::string_view list, std::size_t i, std::string_view member) {
+  std::string p = std::string(list) + "[" + std::to_string(i) + "]";
+  if (!member.empty()) p = join_json_place(p, member);
+  return p;
+}
+
 }  // namespace bs::scene

@@ -40,4 +40,7 @@ PlaneFrame plane_at(const JsonCursor& v);  // orthonormal axes, within kScenePla
 ElementRef element_ref_at(const JsonCursor& v);
 glm::quat rotation_at(const JsonCursor& v);  // unit length within kSceneRotationTolerance
 
+// "list[i]", or "list[i].member": the place of an element for whole-document messages.
+std::string item_place(std::string_view list, std::size_t i, std::string_view member = {});
+
 }  // namespace bs::scene
