@@ -7,11 +7,13 @@
 //   element_reader(collection)             reads the elements of a streamed array into it
 //   check_references(ids, name, elements)  rules between collections (an id that must exist)
 //   kSceneVersionOf<T>                     the format version the collection appeared in
+//   non_utf8_member(element)               a string of it that JSON cannot hold
 //
 // A new collection is one line in kDocumentCollections plus these for its element type
-// (put and element_reader required; check_references and kSceneVersionOf when it has
-// references or is newer than version 1). The forms of the sketch are in
-// scene_sketch_items.cpp, those of the story in scene_story_items.cpp.
+// (put and element_reader required; the others when it has references, is newer than
+// version 1 or holds strings; without them it has none to check). Adding one changes
+// the format: bump kSceneFormatVersion and set its kSceneVersionOf. The forms of the
+// sketch are in scene_sketch_items.cpp, those of the story in scene_story_items.cpp.
 #include <cstdint>
 #include <memory>
 #include <string>
