@@ -4,6 +4,10 @@
 # private (no header of ours exposes it).
 add_library(bs_io
   scene_file.cpp
+  scene_stream.cpp
+  scene_values.cpp
+  scene_sketch_items.cpp
+  scene_story_items.cpp
   trace_file.cpp
   gltf_export.cpp
   gltf_import.cpp
