@@ -33,14 +33,20 @@ glm::vec3 walk_noise(std::uint64_t seed, const ElementRef& e, std::int64_t step)
   return out;
 }
 
-void random_walk_step(ElementState& s, const RandomMotion& m, const ElementRef& e, std::int64_t step, double dt,
-                      const WalkBounds& bounds) {
-  if (!(m.speed > 0.0f) || !std::isfinite(m.speed) || !(dt > 0.0)) return;
+glm::vec3 ou_velocity_step(const glm::vec3& v, const RandomMotion& m, const ElementRef& e, std::int64_t step,
+                           double dt) {
+  if (!(m.speed > 0.0f) || !std::isfinite(m.speed) || !(dt > 0.0)) return v;
   const double a = 1.0 - dt / kPersistence;
   const double sigma = double(m.speed) / 1.5957691216057308;  // sqrt(8 / pi)
   const double kick = sigma * std::sqrt(1.0 - a * a);
   const glm::vec3 xi = walk_noise(m.seed, e, step);
-  glm::vec3 v = s.velocity * float(a) + xi * float(kick);
+  return v * float(a) + xi * float(kick);
+}
+
+void random_walk_step(ElementState& s, const RandomMotion& m, const ElementRef& e, std::int64_t step, double dt,
+                      const WalkBounds& bounds) {
+  if (!(m.speed > 0.0f) || !std::isfinite(m.speed) || !(dt > 0.0)) return;
+  glm::vec3 v = ou_velocity_step(s.velocity, m, e, step, dt);
   glm::vec3 w = s.wander + v * float(dt);
 
   if (bounds.inside) {

@@ -37,6 +37,13 @@ struct WalkBounds {
   glm::vec3 centre{0.0f};  // where the walk's displacement is measured from (rest + trajectory)
 };
 
+// The walk's velocity one step on: v[n+1] above, for the noise of (motion.seed, element,
+// step). Unchanged for a motion of no speed or a step of no length. The flow
+// (anim/flow_system.hpp) uses it alone, as an element's swimming velocity relative to the
+// medium.
+glm::vec3 ou_velocity_step(const glm::vec3& v, const RandomMotion& motion, const ElementRef& element,
+                           std::int64_t step, double dt);
+
 // Advances `state.wander` and `state.velocity` by one step of `dt` seconds (the step's
 // index is `step`, counted from story time 0).
 void random_walk_step(ElementState& state, const RandomMotion& motion, const ElementRef& element,

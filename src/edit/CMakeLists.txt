@@ -8,6 +8,7 @@ add_library(bs_edit
   camera_drag.cpp
   shape_placement.cpp
   story_scene.cpp
+  shape_flow_skeleton.cpp
   element_pick.cpp
   arrow_drawing.cpp
   tools/ink_tool.cpp
