@@ -59,7 +59,10 @@ class JobPool;
 namespace bs::anim {
 
 struct FlowSettings {
-  float drag = 6.0f;       // 1/s: the viscous friction's rate toward the local flow velocity
+  // 1/s: the viscous friction's rate toward the local flow velocity. 1 / drag is how long
+  // an element takes to follow a change of the medium's velocity: 0.05 s, so cells follow
+  // the streamlines round a bend (a slower response flings them to the outer wall).
+  float drag = 20.0f;
   int iterations = 4;      // collision rounds per step
   std::uint64_t seed = 1;  // the wrap's choice among several inlets
 };
