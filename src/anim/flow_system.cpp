@@ -23,6 +23,15 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 // an element by, so a pair that comes into contact during them is already listed.
 constexpr float kNeighbourMargin = 0.5f;  // of the largest radius
 
+// The wall check is skipped for an element whose sphere is certainly inside: its distance
+// from the wall of its nearest segment's own tube, radius - distance to the axis, less this
+// share of the radius, still exceeds its radius after all it has moved since. The SCALIS
+// sum is never below one of its (positive) primitives, so the container holds at least
+// that tube; the margin covers how far a chain of segments' surface falls inside the
+// capsules on the convex side of a bend (4/7 k r^2, derive/part_skeleton.hpp, at most 0.19 r
+// at the tightest bend the skeleton fitting allows) and tapers.
+constexpr float kClearanceMargin = 0.25f;
+
 }  // namespace
 
 FlowElement flow_element(const SimElement& e) {
@@ -77,7 +86,9 @@ void FlowSystem::step(std::span<const FlowElement> elements, std::span<FlowBody>
   const float fdt = float(dt);
   const float damp = 1.0f + m_settings.drag * fdt;
 
-  std::vector<glm::vec3> predicted(n), velocity(n);
+  std::vector<glm::vec3> predicted(n), velocity(n), anchor(n);
+  // How far each element is certainly inside at `anchor` (see kClearanceMargin); -1: unknown.
+  std::vector<float> clearance(n, -1.0f);
   std::vector<float> radii(n), inverse_mass(n);
   std::vector<FlowBody> next(bodies.begin(), bodies.begin() + std::ptrdiff_t(n));
   float max_radius = 0.0f;
@@ -98,9 +109,11 @@ void FlowSystem::step(std::span<const FlowElement> elements, std::span<FlowBody>
       return;
     }
     glm::vec3 u(0.0f);
+    anchor[i] = b.position;
     if (b.contained) {
       const VesselPoint at = vessel.locate(b.position);
       u = m_field->velocity(at, vessel.depth(b.position, at));
+      if (at.valid) clearance[i] = (1.0f - kClearanceMargin) * at.radius - at.distance;
     }
     if (e.motion) b.swim = ou_velocity_step(b.swim, *e.motion, e.ref, k, dt);
     glm::vec3 v = (b.velocity + (m_settings.drag * fdt) * (u + b.swim)) / damp;
@@ -112,6 +125,7 @@ void FlowSystem::step(std::span<const FlowElement> elements, std::span<FlowBody>
         x = w.position;
         v = w.velocity;
         ++b.wraps;
+        clearance[i] = -1.0f;  // it jumped: check it
       }
     }
     predicted[i] = x;
@@ -126,8 +140,9 @@ void FlowSystem::step(std::span<const FlowElement> elements, std::span<FlowBody>
     separate_pairs(current, moved, radii, inverse_mass, neighbours, pool);
     parallel_for(pool, n, JobControl{}, [&](std::size_t i, unsigned) {
       if (round > 0) check[i] = moved[i] != current[i];
-      if (field && check[i] && next[i].contained && inverse_mass[i] > 0.0f)
-        moved[i] = keep_inside(*field, iso, moved[i], radii[i]);
+      if (!field || !check[i] || !next[i].contained || !(inverse_mass[i] > 0.0f)) return;
+      if (clearance[i] - glm::length(moved[i] - anchor[i]) > radii[i] * (1.0f + kWallSlop)) return;
+      moved[i] = keep_inside(*field, iso, moved[i], radii[i]);
     });
     std::swap(current, moved);
   }

@@ -17,6 +17,10 @@
 #include "derive/fibre_service.hpp"
 #include "derive/fill_service.hpp"
 #include "derive/geometry_service.hpp"
+#include "anim/flow_placement.hpp"
+#include "anim/flow_system.hpp"
+#include "edit/shape_flow_skeleton.hpp"
+#include "implicit/field.hpp"
 
 namespace bs::bench {
 
@@ -84,6 +88,118 @@ struct StoryInput {
     for (const auto& e : elements) moving += e.motion || !e.trajectories.empty();
     if (moving == 0) throw std::runtime_error("the case study's story moves nothing");
   }
+};
+
+// A flow of `elements` in a long winding vessel made for the bench: four half turns in the
+// plane z = 0, radius 6, with a side branch (radius 4) leaving the second straight along
+// +z, a SCALIS field of capped segment primitives; elements of radius 1.2 placed on a
+// lattice (anim/flow_placement.hpp), flowing at 10 units/s with a parabolic profile, one
+// in five swimming (random motion), collisions on. Stepped for a simulated second first
+// so the bench times a stream in motion.
+struct SyntheticFlow {
+  Field field;
+  std::unique_ptr<anim::FlowSystem> system;
+  std::vector<anim::FlowElement> elements;
+  std::vector<anim::FlowBody> bodies;
+  RandomMotion swim;
+  std::int64_t step = 0;
+  std::unique_ptr<JobPool> pool;
+
+  explicit SyntheticFlow(std::size_t count) {
+    anim::FlowSkeleton trunk, side;
+    std::vector<glm::vec3> pts;
+    const float r = 6.0f, bend = 25.0f, leg = 150.0f;
+    for (int k = 0; k < 5; ++k) {
+      const float y = 2.0f * bend * float(k);
+      const float x0 = k % 2 == 0 ? 0.0f : leg, x1 = k % 2 == 0 ? leg : 0.0f;
+      for (int i = k == 0 ? 0 : 1; i <= 15; ++i) pts.push_back({x0 + (x1 - x0) * float(i) / 15.0f, y, 0.0f});
+      if (k == 4) break;
+      const glm::vec3 c(x1, y + bend, 0.0f);
+      const float sx = k % 2 == 0 ? 1.0f : -1.0f;
+      for (int i = 1; i < 16; ++i) {
+        const float a = 3.14159265f * float(i) / 16.0f;
+        pts.push_back(c + bend * glm::vec3(sx * std::sin(a), -std::cos(a), 0.0f));
+      }
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      trunk.points.push_back(pts[i]);
+      trunk.radii.push_back(r);
+      if (i > 0) trunk.segments.push_back({std::uint32_t(i - 1), std::uint32_t(i)});
+    }
+    for (int i = 0; i <= 6; ++i) {
+      side.points.push_back({75.0f, 2.0f * bend, 1.0f + 12.0f * float(i)});
+      side.radii.push_back(4.0f);
+      if (i > 0) side.segments.push_back({std::uint32_t(i - 1), std::uint32_t(i)});
+    }
+    for (const anim::FlowSkeleton* piece : {&trunk, &side}) {
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> segs;
+      for (const auto& sg : piece->segments) segs.push_back({sg[0], sg[1]});
+      field.add_skeleton(piece->points, piece->radii, segs, 1.0f, true);
+    }
+    const anim::FlowSkeleton skeleton = anim::join_pieces(std::vector<anim::FlowSkeleton>{trunk, side});
+    auto vessel = std::make_shared<const anim::VesselCoordinates>(skeleton, &field, 1.0f);
+    anim::FlowSketch sketch;
+    sketch.point = {75.0f, 0.0f, 0.0f};
+    sketch.direction = {1.0f, 0.0f, 0.0f};
+    sketch.max_speed = 10.0f;
+    sketch.profile = anim::SpeedProfile::parabolic(0.3f);
+    system = std::make_unique<anim::FlowSystem>(vessel, sketch);
+    swim.speed = 2.0f;
+    const std::vector<glm::vec3> at = anim::place_in_container(field, 1.0f, count, 1.2f, 3);
+    if (at.size() < count) throw std::runtime_error("the bench's vessel holds too few elements");
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      elements.push_back({ElementRef{1, 1, std::uint32_t(i)}, 1.2f, i % 5 == 0 ? &swim : nullptr, false});
+      bodies.push_back(system->body_at(at[i], 1.2f));
+    }
+    pool = std::make_unique<JobPool>(JobPool::default_threads());
+    for (int k = 0; k < 60; ++k) advance();
+  }
+  void advance() { system->step(elements, bodies, step++, kSimStep, pool.get()); }
+};
+
+// The case study's vessel with the clones its filling keeps inside it, streaming: the
+// vessel's flow skeleton (edit/shape_flow_skeleton.hpp) and field, a stand-in for the flow
+// tool's sketch (the middle of the vessel's longest branch, along it, 10 units/s, a
+// parabolic profile), stepped for a second first. On the calling thread: a step of a few
+// dozen elements is shorter than handing work to the pool.
+struct CaseStudyFlow {
+  StoryInput story;
+  std::unique_ptr<anim::FlowSystem> system;
+  std::vector<anim::FlowElement> elements;
+  std::vector<anim::FlowBody> bodies;
+  std::int64_t step = 0;
+
+  CaseStudyFlow() {
+    const Document& doc = story.editor.document();
+    const ShapeField* vessel_field = nullptr;
+    for (const Shape& s : doc.shapes)
+      if (s.category == ShapeCategory::vessel) {
+        vessel_field = story.editor.geometry().shape_field(s.id);
+        break;
+      }
+    if (!vessel_field) throw std::runtime_error("the case study has no vessel field");
+    auto vessel = std::make_shared<const anim::VesselCoordinates>(shape_flow_skeleton(*vessel_field),
+                                                                  &vessel_field->field, 1.0f);
+    if (vessel->empty()) throw std::runtime_error("the case study's vessel has no flow skeleton");
+    std::uint32_t longest = 0;
+    const auto& branches = vessel->graph().branches();
+    for (std::uint32_t b = 1; b < branches.size(); ++b)
+      if (branches[b].length() > branches[longest].length()) longest = b;
+    anim::FlowSketch sketch;
+    sketch.point = vessel->graph().point_at(longest, 0.5f * branches[longest].length());
+    sketch.direction = vessel->frame_at(longest, 0.5f * branches[longest].length()).tangent;
+    sketch.max_speed = 10.0f;
+    sketch.profile = anim::SpeedProfile::parabolic(0.3f);
+    system = std::make_unique<anim::FlowSystem>(vessel, sketch);
+    for (const anim::SimElement& e : story.elements) {
+      if (e.container != &vessel_field->field) continue;
+      elements.push_back(anim::flow_element(e));
+      bodies.push_back(system->body_at(e.rest_centre, e.radius));
+    }
+    if (elements.empty()) throw std::runtime_error("nothing of the case study is inside its vessel");
+    for (int k = 0; k < 60; ++k) advance();
+  }
+  void advance() { system->step(elements, bodies, step++, kSimStep); }
 };
 
 std::vector<Shape> case_study_shapes() { return case_study_document().shapes; }
@@ -205,6 +321,22 @@ void register_core_steps(Registry& registry) {
                     player->state_at(std::int64_t(33.3 * kSimHz));
                   });
                 }});
+  auto count = std::make_shared<std::size_t>(0);
+  registry.add({"flow (case study vessel)",
+                "one flow step of the case study's vessel with the clones inside it streaming, collisions on",
+                [count] {
+                  auto in = std::make_shared<CaseStudyFlow>();
+                  *count = in->elements.size();
+                  return std::function<void()>([in] { in->advance(); });
+                },
+                101, [count] { return std::to_string(*count) + " elements"; }});
+  registry.add({"flow (1000 elements)",
+                "one flow step of 1000 elements in a winding vessel with a side branch, collisions on, on the pool",
+                [] {
+                  auto in = std::make_shared<SyntheticFlow>(1000);
+                  return std::function<void()>([in] { in->advance(); });
+                },
+                41});
   registry.add({"trace replay (demo, core)",
                 "replay the demo trace's events through palm rejection and the editor, no drawing",
                 [] {
