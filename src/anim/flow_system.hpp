@@ -20,7 +20,13 @@
 //   3. collisions, position-based: the neighbours of every element within a margin
 //      (sphere_neighbours.hpp, on the positions after 1 and 2), then `iterations` rounds of
 //      one Jacobi pass over the pairs and the wall projection of every element that moved
-//      (the first round: all), so the wall has the last word and nothing ends a step outside;
+//      (the first round: all), so the wall has the last word and nothing ends a step outside.
+//      The projection's two field samples are skipped for an element certainly inside: the
+//      SCALIS sum is never below one of its primitives, so the container holds the tube of
+//      the element's nearest segment, and an element whose clearance in that tube (radius
+//      - distance to the axis, less a quarter radius for how far a bend's surface falls
+//      inside the capsules) exceeds its radius after all it moved this step cannot touch
+//      the wall (most elements, away from the wall: the step's cost is mostly field samples);
 //   4. the velocity takes the collisions' displacement (v' += (x_final - x') / dt, as in
 //      position-based dynamics): what pushed into the wall or into another element loses
 //      that part of its velocity, so contacts are inelastic and nothing bounces;

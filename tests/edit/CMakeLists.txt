@@ -9,6 +9,7 @@ add_executable(test_edit
   story_test.cpp
   region_brush_test.cpp
   shape_placement_test.cpp
+  shape_flow_skeleton_test.cpp
 )
 target_link_libraries(test_edit PRIVATE bs_edit bs_test_util GTest::gtest_main)
 target_compile_definitions(test_edit PRIVATE BIOSKETCH_DOCS="${CMAKE_SOURCE_DIR}/docs")
