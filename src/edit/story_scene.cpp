@@ -27,23 +27,18 @@ struct Sphere {
 // The sphere around a painted shape's paint stamps (each a ball of its radius at its
 // world centre), or an imported shape's mesh.
 Sphere sphere_of(const Shape& shape, const ImportedMeshes* imported) {
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  AABB box = painted_bounds(shape);  // the centre the fill tool uses too
   std::vector<std::pair<glm::vec3, float>> balls;
   for (const ShapePart& part : shape.parts)
-    for (const BrushStamp& st : part.region.stamps()) {
-      if (st.erase) continue;
-      const glm::vec3 c = part.frame.to_world(st.center);
-      balls.push_back({c, st.radius});
-      lo = glm::min(lo, c - glm::vec3(st.radius));
-      hi = glm::max(hi, c + glm::vec3(st.radius));
-    }
+    for (const BrushStamp& st : part.region.stamps())
+      if (!st.erase) balls.push_back({part.frame.to_world(st.center), st.radius});
   if (balls.empty() && imported)
     if (const TriMesh* m = imported->mesh(shape.id); m && !m->positions.empty()) {
-      for (const glm::vec3& p : m->positions) balls.push_back({p, 0.0f}), lo = glm::min(lo, p), hi = glm::max(hi, p);
+      for (const glm::vec3& p : m->positions) balls.push_back({p, 0.0f}), box.grow(p);
     }
   Sphere s;
   if (balls.empty()) return s;
-  s.centre = 0.5f * (lo + hi);
+  s.centre = box.center();
   for (const auto& [c, r] : balls) s.radius = std::max(s.radius, glm::length(c - s.centre) + r);
   s.valid = std::isfinite(s.radius) && std::isfinite(s.centre.x) && std::isfinite(s.centre.y) &&
             std::isfinite(s.centre.z);
